@@ -133,7 +133,7 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->footer(
       "Rasterises RENDERING as ink coverage on INPUT's pixel grid, blurs coverage and the\n"
       "input's darkness with the same Gaussian, and reports the ink ratio, MAE, RMSE, PSNR,\n"
-      "SSIM, the tone curve and the tone exponent gamma (fit of log r = gamma log d + b).\n"
+      "SSIM, the tone curve and the tone exponent gamma (pixel-weighted fit of r = e^b d^gamma).\n"
       "Default sigmas: 1x and 2x the mean point spacing h = sqrt(W H / n); n from --points,\n"
       "else the drawing's distinct vertices plus dots. See docs/evaluate.md.\n\n"
       "Examples:\n"

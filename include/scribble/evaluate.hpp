@@ -25,8 +25,8 @@ struct PatchTone {
   std::size_t pixels = 0;
 };
 
-// A fit of the tone law log r = gamma log d + b. gamma, offset and r2 are NaN when fewer than
-// two distinct darknesses qualify.
+// A fit of the tone law r = e^b d^gamma (see fit_tone_law). gamma, offset and r2 are NaN when fewer
+// than two distinct darknesses qualify.
 struct ToneFit {
   double gamma = 0.0;
   double offset = 0.0;  // b
@@ -74,7 +74,7 @@ struct SigmaReport {
   double psnr = 0.0;  // dB, peak 1; +infinity when the images are equal
   double ssim = 0.0;  // mean SSIM, C1 = 0.01^2, C2 = 0.03^2 on [0, 1] data
   std::vector<ToneBin> curve;
-  // Least-squares fit of log r = gamma log d + b over the bins that pass the fit filters.
+  // Pixel-weighted least-squares fit of r = e^b d^gamma over the bins that pass the filters.
   // NaN (and fit_bins < 2) when fewer than two distinct bins qualify.
   double gamma = 0.0;
   double gamma_offset = 0.0;  // b
@@ -110,6 +110,12 @@ ToneReport evaluate_coverage(const Coverage& coverage, const DensityMap& target,
 // with `supersample` reduced to 32767 / max(width, height) when larger (Cairo's size limit).
 Coverage rasterize_on_grid(const Drawing& drawing, int width, int height, int supersample = 4);
 
+// The blur evaluate() applies to both sides: Gaussian of `sigma` pixels on a width x height
+// row-major image, borders renormalised (outside counts as missing, so flat stays flat).
+// sigma <= 0 returns the input. REQUIRES: image.size() == width * height.
+std::vector<double> gaussian_blur(const std::vector<double>& image, int width, int height,
+                                  double sigma);
+
 // Distinct vertices of all lines plus the dots: the default point count n of evaluate().
 int estimate_point_count(const Drawing& drawing);
 
@@ -140,11 +146,15 @@ std::vector<ChartPatch> chart_patches(int width, int height);
 std::vector<PatchTone> measure_patches(const Coverage& coverage,
                                        const std::vector<ChartPatch>& patches, int inset);
 
-// Least-squares fit of log r = gamma log d + b over the pairs (target[i], rendered[i]) with
-// target >= floor and rendered > 0 (the fit behind SigmaReport::gamma). gamma, offset and r2
-// are NaN when fewer than two distinct targets qualify.
+// Weighted least-squares fit of the power law r = e^b d^gamma to the pairs (target[i],
+// rendered[i]) with target >= floor and rendered >= 0, in the darkness domain itself (not
+// log-log, where a faint bin's few hundredths of stray ink would weigh as much as the whole
+// mid-tone range): minimises sum w_i (r_i - e^b d_i^gamma)^2, gamma searched in [1/50, 50].
+// `weights` (default all 1) are the pixel counts for tone-curve bins. The fit behind
+// SigmaReport::gamma and patch_fit. gamma, offset and r2 (weighted, in the linear domain) are
+// NaN when fewer than two distinct targets qualify or nothing was rendered.
 ToneFit fit_tone_law(const std::vector<double>& target, const std::vector<double>& rendered,
-                     double floor);
+                     double floor, const std::vector<double>& weights = {});
 
 // A synthetic test image (grey = 1 - darkness). Sides 1..32768 and at most kDefaultMaxPixels
 // pixels, else Error("--width" / "--height", ...).

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "scribble/evaluate.hpp"
+
 namespace scribble::detail {
 
 std::vector<double> gaussian_kernel(double sigma, int max_radius) {
@@ -88,3 +90,12 @@ std::vector<double> gaussian_blur(const std::vector<double>& image, int width, i
 }
 
 }  // namespace scribble::detail
+
+namespace scribble {
+
+std::vector<double> gaussian_blur(const std::vector<double>& image, int width, int height,
+                                  double sigma) {
+  return detail::gaussian_blur(image, width, height, sigma);
+}
+
+}  // namespace scribble

@@ -4,7 +4,8 @@
 // Gaussian (the eye's, and the plot's, low-pass) and compared: MAE, RMSE, PSNR, SSIM (Wang,
 // Bovik, Sheikh & Simoncelli 2004, Gaussian window, C1 = (0.01)^2, C2 = (0.03)^2 on [0, 1]),
 // the tone curve (mean rendered darkness per bin of blurred target darkness) and the tone
-// exponent gamma fitted to log r = gamma log d + b over the bins.
+// exponent gamma: the power law r = e^b d^gamma fitted to the bins by pixel-weighted least
+// squares in the darkness domain.
 #include "scribble/evaluate.hpp"
 
 #include <algorithm>
@@ -109,13 +110,14 @@ std::vector<ToneBin> tone_curve(const Plane& rendered, const Plane& target, int 
 
 void fit_gamma(SigmaReport& report, std::size_t pixels, const EvalOptions& options) {
   const double min_count = std::max(1.0, options.min_bin_fraction * static_cast<double>(pixels));
-  std::vector<double> ds, rs;
+  std::vector<double> ds, rs, ws;
   for (const ToneBin& bin : report.curve) {
     if (static_cast<double>(bin.count) < min_count) continue;
     ds.push_back(bin.target_mean);
     rs.push_back(bin.rendered_mean);
+    ws.push_back(static_cast<double>(bin.count));
   }
-  const ToneFit fit = fit_tone_law(ds, rs, options.fit_floor);
+  const ToneFit fit = fit_tone_law(ds, rs, options.fit_floor, ws);
   report.gamma = fit.gamma;
   report.gamma_offset = fit.offset;
   report.fit_r2 = fit.r2;
@@ -167,36 +169,87 @@ void measure_chart(const Coverage& coverage, const DensityMap& target, const Eva
 
 }  // namespace
 
+namespace {
+
+struct Pair {
+  double x, r, w;
+};
+
+// For a fixed gamma the best scale is linear least squares: a = sum w r x^g / sum w x^2g.
+double scale_for(const std::vector<Pair>& pairs, double gamma) {
+  double num = 0.0, den = 0.0;
+  for (const Pair& p : pairs) {
+    const double xg = std::pow(p.x, gamma);
+    num += p.w * p.r * xg;
+    den += p.w * xg * xg;
+  }
+  return den > 0.0 ? num / den : 0.0;
+}
+
+double residual(const std::vector<Pair>& pairs, double gamma) {
+  const double a = scale_for(pairs, gamma);
+  double ss = 0.0;
+  for (const Pair& p : pairs) {
+    const double e = p.r - a * std::pow(p.x, gamma);
+    ss += p.w * e * e;
+  }
+  return ss;
+}
+
+}  // namespace
+
 ToneFit fit_tone_law(const std::vector<double>& target, const std::vector<double>& rendered,
-                     double floor) {
-  std::vector<double> xs, ys;
+                     double floor, const std::vector<double>& weights) {
+  std::vector<Pair> pairs;
+  double sw = 0.0, swr = 0.0, xmin = 2.0, xmax = 0.0;
   for (std::size_t i = 0; i < std::min(target.size(), rendered.size()); ++i) {
-    if (!(target[i] >= floor) || !(target[i] > 0.0) || !(rendered[i] > 0.0)) continue;
-    if (!std::isfinite(target[i]) || !std::isfinite(rendered[i])) continue;
-    xs.push_back(std::log(target[i]));
-    ys.push_back(std::log(rendered[i]));
+    const double w = i < weights.size() ? weights[i] : 1.0;
+    if (!(target[i] >= floor) || !(target[i] > 0.0) || !(rendered[i] >= 0.0)) continue;
+    if (!std::isfinite(target[i]) || !std::isfinite(rendered[i]) || !(w > 0.0)) continue;
+    if (!std::isfinite(w)) continue;
+    pairs.push_back({target[i], rendered[i], w});
+    sw += w;
+    swr += w * rendered[i];
+    xmin = std::min(xmin, target[i]);
+    xmax = std::max(xmax, target[i]);
   }
   ToneFit fit;
-  fit.points = static_cast<int>(xs.size());
+  fit.points = static_cast<int>(pairs.size());
   fit.gamma = fit.offset = fit.r2 = std::numeric_limits<double>::quiet_NaN();
-  if (xs.size() < 2) return fit;
-  const double m = static_cast<double>(xs.size());
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    mx += xs[i] / m;
-    my += ys[i] / m;
+  // One darkness only (no slope), or nothing rendered (no scale): nothing to fit.
+  if (pairs.size() < 2 || !(xmax > xmin * (1.0 + 1e-9)) || !(swr > 0.0)) return fit;
+  // Minimise over log gamma in [1/50, 50]: a grid, then golden section around its best.
+  constexpr int kSteps = 400;
+  const double lo = std::log(0.02), hi = std::log(50.0), step = (hi - lo) / kSteps;
+  int best = 0;
+  double best_ss = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= kSteps; ++k) {
+    const double ss = residual(pairs, std::exp(lo + k * step));
+    if (ss < best_ss) best_ss = ss, best = k;
   }
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    sxx += (xs[i] - mx) * (xs[i] - mx);
-    sxy += (xs[i] - mx) * (ys[i] - my);
-    syy += (ys[i] - my) * (ys[i] - my);
+  double a = lo + std::max(0, best - 1) * step, b = lo + std::min(kSteps, best + 1) * step;
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - phi * (b - a), d = a + phi * (b - a);
+  double fc = residual(pairs, std::exp(c)), fd = residual(pairs, std::exp(d));
+  for (int it = 0; it < 60; ++it) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - phi * (b - a);
+      fc = residual(pairs, std::exp(c));
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + phi * (b - a);
+      fd = residual(pairs, std::exp(d));
+    }
   }
-  if (!(sxx > 1e-12)) return fit;  // one darkness only: no slope to fit
-  fit.gamma = sxy / sxx;
-  fit.offset = my - fit.gamma * mx;
-  const double ss_res = std::max(0.0, syy - fit.gamma * sxy);
-  fit.r2 = syy > 0.0 ? 1.0 - ss_res / syy : 1.0;
+  fit.gamma = std::exp(0.5 * (a + b));
+  const double scale = scale_for(pairs, fit.gamma);
+  fit.offset = scale > 0.0 ? std::log(scale) : -std::numeric_limits<double>::infinity();
+  const double mean = swr / sw;
+  double ss_tot = 0.0;
+  for (const Pair& p : pairs) ss_tot += p.w * (p.r - mean) * (p.r - mean);
+  const double ss_res = residual(pairs, fit.gamma);
+  fit.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
   return fit;
 }
 

@@ -75,6 +75,46 @@ TEST(EvaluateCoverage, SqrtRenderingOfPatchesHasGammaHalf) {
   EXPECT_TRUE(std::isnan(fit_tone_law({0.5, 0.5}, {0.2, 0.3}, 0.05).gamma));
 }
 
+TEST(FitToneLaw, RecoversPowerLawsAndScales) {
+  for (double g : {0.5, 1.0, 1.7}) {
+    std::vector<double> ds, rs;
+    for (int k = 1; k <= 12; ++k) {
+      ds.push_back(k / 13.0);
+      rs.push_back(0.8 * std::pow(k / 13.0, g));
+    }
+    const ToneFit fit = fit_tone_law(ds, rs, 0.05);
+    EXPECT_NEAR(fit.gamma, g, 1e-4);
+    EXPECT_NEAR(fit.offset, std::log(0.8), 1e-4);
+    EXPECT_NEAR(fit.r2, 1.0, 1e-9);
+  }
+  // Nothing rendered: no scale, so no fit; zero-rendered bins are data, not skipped.
+  EXPECT_TRUE(std::isnan(fit_tone_law({0.2, 0.6}, {0.0, 0.0}, 0.05).gamma));
+  EXPECT_EQ(fit_tone_law({0.2, 0.6}, {0.0, 0.5}, 0.05).points, 2);
+}
+
+TEST(FitToneLaw, AFaintBinWithStrayInkDoesNotDecideGamma) {
+  // Right everywhere except the lightest bin, drawn at 2.5x its darkness (a few stray lines):
+  // the error there is 0.09 of darkness. A log-log fit would make that its biggest residual.
+  std::vector<double> ds, rs, ws;
+  for (int k = 1; k <= 15; ++k) {
+    ds.push_back(k / 16.0);
+    rs.push_back(k == 1 ? 2.5 / 16.0 : k / 16.0);
+    ws.push_back(1.0);
+  }
+  EXPECT_NEAR(fit_tone_law(ds, rs, 0.05).gamma, 1.0, 0.05);
+  // A real bend (the darks saturating) is still seen.
+  std::vector<double> bent = ds;
+  for (double& r : bent) r = std::min(r, 0.6);
+  EXPECT_LT(fit_tone_law(ds, bent, 0.05).gamma, 0.8);
+  // Weights: a bin that holds most pixels pulls the fit towards it.
+  std::vector<double> two_laws = ds;
+  for (std::size_t i = 0; i < ds.size(); ++i) two_laws[i] = i < 7 ? ds[i] * ds[i] : ds[i];
+  ws.assign(ds.size(), 1.0);
+  const double even = fit_tone_law(ds, two_laws, 0.05, ws).gamma;
+  for (std::size_t i = 0; i < 7; ++i) ws[i] = 100.0;
+  EXPECT_GT(fit_tone_law(ds, two_laws, 0.05, ws).gamma, even + 0.2);
+}
+
 TEST(EvaluateCoverage, PatchesOptionMeasuresTheChart) {
   const int w = 120, h = 96;
   const DensityMap target = chart_target(ChartKind::kPatches, w, h);
