@@ -1,9 +1,10 @@
 // render(): the paper's pipeline in one call. The density used for stippling is the
 // pre-processed one (line styles) but the ink budget is always the original image's.
 // Optional tone calibration (ours): equal ink fixes the total, but overlaps where lines crowd
-// (dark areas) and the pen's width make the tone curve bend. Like a printer's linearisation,
-// we measure the rendered tone curve (blurred at the point spacing), invert it, and render
-// again from the corrected darkness d' = g(d), composing the corrections over the passes.
+// (dark areas), bridges across small light areas and the pen's width bend the local tone.
+// Each pass measures the blurred coverage against the blurred photo and corrects the
+// stippling density locally by their ratio (a closed loop, like error diffusion at the scale
+// of the point spacing), then renders again.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -53,9 +54,21 @@ void RenderOptions::validate() const {
 
 namespace {
 
+// ---- Tone calibration -----------------------------------------------------------------------
+// Two corrections, both measured on the last render against the photo:
+// 1. global: the tone curve (coverage and photo blurred at the point spacing h, in bins of
+//    photo darkness) is inverted into a monotone curve d -> g(d) applied to the darkness
+//    before pre-processing, like a printer's linearisation;
+// 2. local: what the curve cannot fix, such as overlaps where lines crowd or bridges across
+//    a small light area, is corrected by multiplying the stippling density by the residual
+//    ratio (target / rendered) at each pixel (blurred at 2h), divided by the mean ratio of
+//    its tone bin (the curve takes care of that part). Lines lay down ink ~ sqrt(density)
+//    (the paper's eq. 5; rectangle perimeters too), dots ~ density, so the ratio is raised to
+//    2 resp. 1, damped, and clamped per pass, because stipples move and overlaps saturate.
 // A monotone tone correction d -> g(d) on [0, 1], piecewise linear on a uniform grid.
 using Lut = std::vector<double>;
 constexpr int kLutSize = 257;
+constexpr double kLutMax = 3.0;  // the darkest input may get up to 3x darkness 1's stipples
 
 Lut identity_lut() {
   Lut g(kLutSize);
@@ -63,20 +76,24 @@ Lut identity_lut() {
   return g;
 }
 
+// Linear beyond d = 1 along the last segment (the inversion asks there for the darkest tones).
 double lookup(const Lut& g, double d) {
-  const double x = std::clamp(d, 0.0, 1.0) * (kLutSize - 1);
+  const double x = std::max(d, 0.0) * (kLutSize - 1);
   const int i = std::min(static_cast<int>(x), kLutSize - 2);
   return g[i] + (x - i) * (g[i + 1] - g[i]);
 }
 
+// g may exceed 1 (the darkest tones need more stipples than darkness 1 gets); stippling only
+// sees relative density, so the corrected darkness is divided by max(1, g(1)).
 DensityMap corrected(const DensityMap& dark, const Lut& g) {
+  const double top = std::max(1.0, g.back());
   std::vector<double> v(dark.values().size());
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = lookup(g, dark.values()[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = lookup(g, dark.values()[i]) / top;
   return DensityMap(dark.width(), dark.height(), std::move(v));
 }
 
 // g_new(d) = g(r^-1(d)) from a measured tone curve r (bins of target darkness): the input
-// that rendered as d last time. r is made monotone; beyond its range the ends are held.
+// that rendered as d last time. r is made monotone; beyond its dark end it is extended.
 Lut update_lut(const Lut& g, const std::vector<ToneBin>& curve) {
   std::vector<std::pair<double, double>> r{{0.0, 0.0}};  // (target, rendered)
   for (const ToneBin& b : curve) {
@@ -87,7 +104,7 @@ Lut update_lut(const Lut& g, const std::vector<ToneBin>& curve) {
   Lut out(kLutSize);
   for (int i = 0; i < kLutSize; ++i) {
     const double d = i / double(kLutSize - 1);
-    double t = r.back().first;  // darker than anything rendered: hold the darkest input
+    double t = r.back().first;
     for (std::size_t k = 1; k < r.size(); ++k) {
       if (d <= r[k].second) {
         const double f = (d - r[k - 1].second) / (r[k].second - r[k - 1].second);
@@ -95,21 +112,82 @@ Lut update_lut(const Lut& g, const std::vector<ToneBin>& curve) {
         break;
       }
     }
-    if (d > r.back().second) t = r.back().first + (d - r.back().second);  // extend with slope 1
-    out[i] = std::clamp(lookup(g, t), 0.0, 1.0);
+    if (d > r.back().second) {
+      // Darker than anything rendered: extend the curve with its last slope (at least 1/4).
+      const auto& [t1, r1] = r[r.size() - 2];
+      const auto& [t2, r2] = r.back();
+      const double slope = std::max(0.25, (r2 - r1) / std::max(1e-6, t2 - t1));
+      t = t2 + (d - r2) / slope;
+    }
+    out[i] = std::clamp(lookup(g, t), 0.0, kLutMax);
   }
   for (int i = 1; i < kLutSize; ++i) out[i] = std::max(out[i], out[i - 1]);
   return out;
 }
 
-RenderResult render_once(const Image& image, const DensityMap& dark, const Lut& lut,
+constexpr double kDamping = 0.75;
+constexpr double kMaxStep = 2.0;     // per pass the local factor moves by at most 2x either way
+constexpr double kFloor = 0.01;      // darkness added to both sides, so white stays defined
+constexpr double kLocalSigma = 2.0;  // in point spacings
+constexpr int kCurveBins = 32;
+
+struct Calibration {
+  Lut lut = identity_lut();
+  std::vector<double> local;  // per pixel, multiplies the stippling density (empty = 1)
+};
+
+double spacing(const DensityMap& dark, int count) {
+  return std::sqrt(static_cast<double>(dark.width()) * dark.height() / std::max(1, count));
+}
+
+// Returns the mean absolute error at sigma = 2h, the figure the passes minimise (at h the
+// texture of the lines themselves dominates it).
+double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap& dark) {
+  const int w = dark.width(), h = dark.height();
+  const double hs = spacing(dark, r.count);
+  const Coverage cov = rasterize_on_grid(r.drawing, w, h);
+  EvalOptions eo;
+  eo.sigmas = {hs, kLocalSigma * hs};
+  eo.bins = kCurveBins;
+  const ToneReport tone = evaluate_coverage(cov, dark, eo);
+  cal.lut = update_lut(cal.lut, tone.per_sigma[0].curve);
+
+  const std::vector<double> c(cov.ink.begin(), cov.ink.end());
+  const std::vector<double> bc = gaussian_blur(c, w, h, kLocalSigma * hs);
+  const std::vector<double> bt = gaussian_blur(dark.values(), w, h, kLocalSigma * hs);
+  std::vector<double> log_q(bc.size()), bin_sum(kCurveBins, 0.0), bin_n(kCurveBins, 0.0);
+  std::vector<int> bin(bc.size());
+  for (std::size_t i = 0; i < bc.size(); ++i) {
+    log_q[i] = std::log((bt[i] + kFloor) / (bc[i] + kFloor));
+    bin[i] = std::clamp(static_cast<int>(bt[i] * kCurveBins), 0, kCurveBins - 1);
+    bin_sum[bin[i]] += log_q[i];
+    bin_n[bin[i]] += 1.0;
+  }
+  const double p = kDamping * (r.drawing.lines.empty() ? 1.0 : 2.0);
+  if (cal.local.empty()) cal.local.assign(bc.size(), 1.0);
+  for (std::size_t i = 0; i < bc.size(); ++i) {
+    const double residual = log_q[i] - bin_sum[bin[i]] / bin_n[bin[i]];
+    cal.local[i] *= std::clamp(std::exp(p * residual), 1.0 / kMaxStep, kMaxStep);
+  }
+  return tone.per_sigma[1].mae;
+}
+
+DensityMap calibrated_density(const DensityMap& dark, const Calibration& cal, bool pre,
+                              const ToneOptions& tone) {
+  const DensityMap source = corrected(dark, cal.lut);
+  DensityMap density = pre ? preprocess(source, tone) : source;
+  if (cal.local.empty()) return density;
+  std::vector<double> v = density.values();
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] *= cal.local[i];
+  return DensityMap(density.width(), density.height(), std::move(v));
+}
+
+RenderResult render_once(const Image& image, const DensityMap& dark, const DensityMap& density,
                          const RenderOptions& options, int count) {
   RenderResult result;
   result.image_ink = dark.total();
   result.count = count;
   result.preprocessed = options.preprocess.value_or(is_line_style(options.style));
-  const DensityMap source = options.calibrate > 0 ? corrected(dark, lut) : dark;
-  const DensityMap density = result.preprocessed ? preprocess(source, options.tone) : source;
   if (is_rd_style(options.style)) {
     result.drawing = rd_drawing(divide(density, count), rd_style_of(options.style));
   } else {
@@ -134,9 +212,9 @@ RenderResult render_once(const Image& image, const DensityMap& dark, const Lut& 
 }
 
 // One render at the options' count, or, with a pen width, the count solved for equal ink.
-RenderResult render_for_ink(const Image& image, const DensityMap& dark, const Lut& lut,
+RenderResult render_for_ink(const Image& image, const DensityMap& dark, const DensityMap& density,
                             const RenderOptions& options) {
-  RenderResult r = render_once(image, dark, lut, options, options.count);
+  RenderResult r = render_once(image, dark, density, options, options.count);
   if (!(options.pen_width > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the power law coverage ~ n^alpha
   // (alpha = 1/2 for lines, 1 for dots), then secant steps on log n.
@@ -148,7 +226,7 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const Lu
     const double n_next = std::clamp(n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha), 1.0, 5e6);
     const int n = static_cast<int>(std::lround(n_next));
     if (n == static_cast<int>(n_prev)) break;
-    RenderResult next = render_once(image, dark, lut, options, n);
+    RenderResult next = render_once(image, dark, density, options, n);
     const double ratio = next.ink.measured_ratio;
     if (ratio > 0 && ratio != ratio_prev) {
       const double a = std::log(ratio / ratio_prev) / std::log(n / n_prev);
@@ -166,18 +244,20 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   options.validate();
   const DensityMap dark = darkness(image);
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
-  Lut lut = identity_lut();
-  RenderResult r = render_for_ink(image, dark, lut, options);
+  const bool pre = options.preprocess.value_or(is_line_style(options.style));
+  Calibration cal;
+  RenderResult r =
+      render_for_ink(image, dark, calibrated_density(dark, cal, pre, options.tone), options);
+  if (options.calibrate == 0) return r;
+  // Keep the best render seen: a pass can overshoot where stipples rearrange.
+  RenderResult best = r;
+  double best_mae = calibrate_pass(cal, r, dark);
   for (int pass = 0; pass < options.calibrate; ++pass) {
-    EvalOptions eo;
-    eo.point_count = r.count;
-    eo.spacing_factors = {1.0};
-    eo.bins = 32;
-    const ToneReport tone = evaluate(r.drawing, dark, eo);
-    lut = update_lut(lut, tone.per_sigma[0].curve);
-    r = render_for_ink(image, dark, lut, options);
+    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, options.tone), options);
+    const double mae = calibrate_pass(cal, r, dark);
+    if (mae < best_mae) best = r, best_mae = mae;
   }
-  return r;
+  return best;
 }
 
 double estimate_memory(int width, int height, double points) {
