@@ -4,7 +4,8 @@
 // sheet and a tone-curve plot (PNG) of the first image.
 //   bench_tone [--quick] [-n N] [--calibrate K] [--out DIR]
 //     --quick      ramp and camera only; DIR defaults to out/tone
-//     --calibrate  also render each line style pre-processed with K calibration passes
+//     --calibrate  also render each style with K calibration passes (line styles pre-processed,
+//                  stipples not)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -142,8 +143,9 @@ int main(int argc, char** argv) {
   for (const Input& in : inputs) {
     const DensityMap target = darkness(in.image);
     for (Style s : styles) {
-      for (int variant = 0; variant < (calibrate > 0 && s != Style::kStipples ? 3 : 2); ++variant) {
-        const bool pre = variant > 0;
+      for (int variant = 0; variant < (calibrate > 0 ? 3 : 2); ++variant) {
+        // Stipples are calibrated as they are meant to be drawn: without pre-processing.
+        const bool pre = variant == 1 || (variant == 2 && s != Style::kStipples);
         RenderOptions ro;
         ro.style = s;
         ro.count = n;

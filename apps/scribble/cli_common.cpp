@@ -70,10 +70,10 @@ ProgressCallback progress_bar(const GlobalOptions& global) {
     if (percent == *last) return true;
     *last = percent;
     const int filled = percent * 30 / 100;
-    std::fprintf(stderr, "\r%-8.*s [%.*s%*s] %3d%%", static_cast<int>(p.stage.size()),
+    std::fprintf(stderr, "\r%-12.*s [%.*s%*s] %3d%%", static_cast<int>(p.stage.size()),
                  p.stage.data(), filled, "##############################", 30 - filled, "",
                  percent);
-    if (percent >= 100) std::fprintf(stderr, "\r%*s\r", 50, "");
+    if (percent >= 100) std::fprintf(stderr, "\r%*s\r", 54, "");
     std::fflush(stderr);
     return true;
   };

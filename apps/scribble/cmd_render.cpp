@@ -53,8 +53,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--no-compensate", args->no_compensate,
                 "Use the nominal width sum(d)/L without correcting for overlaps");
   cmd->add_option("--calibrate", args->render.calibrate,
-                  "Tone calibration passes: measure the rendered tone curve, invert it, render "
-                  "again (default 0; 1-2 straighten dense dark areas, each costs a render)");
+                  "Tone calibration passes: measure the rendering against the input, correct "
+                  "the tone curve and the local error, render again (0..10, default 2; each "
+                  "costs a render; 0 = the paper's plain pipeline)");
   cmd->add_flag("--evaluate", args->evaluate,
                 "Also measure the tone against the input (gamma, MAE, SSIM at 1x and 2x the "
                 "point spacing; see 'scribble evaluate')");

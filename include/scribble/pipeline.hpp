@@ -50,10 +50,11 @@ struct RenderOptions {
   // log n (lines: coverage ~ sqrt(n); dots: ~ n), at most `pen_iterations` renders.
   double pen_width = 0.0;
   int pen_iterations = 5;
-  // Tone calibration passes (0..10): after each render the tone curve is measured (blurred at
-  // the point spacing) and inverted, and the image is rendered again from the corrected
-  // darkness. Each pass costs one more render.
-  int calibrate = 0;
+  // Tone calibration passes (0..10): after each render its tone is measured against the photo
+  // (blurred at the point spacing), the tone curve inverted and the residual corrected
+  // locally, and the image rendered again; the render closest to the photo is returned
+  // (docs/pipeline.md). Each pass costs one more render; 0 is the paper's plain pipeline.
+  int calibrate = 2;
   bool compensate = true;
   ProgressCallback progress;
   void validate() const;

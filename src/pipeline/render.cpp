@@ -7,6 +7,8 @@
 // of the point spacing), then renders again.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "scribble/error.hpp"
@@ -245,15 +247,30 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   const DensityMap dark = darkness(image);
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   const bool pre = options.preprocess.value_or(is_line_style(options.style));
+  const int renders = options.calibrate + 1;
+  RenderOptions opts = options;
+  // Render k of N reports its stages as "stipple k/N" (plain names without calibration).
+  auto label_progress = [&](int k) {
+    if (!options.progress || renders == 1) return;
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, " %d/%d", k, renders);
+    opts.progress = [&options, tail = std::string(suffix)](const Progress& p) {
+      std::string stage(p.stage);
+      stage.append(tail);
+      return options.progress(Progress{stage, p.fraction});
+    };
+  };
   Calibration cal;
-  RenderResult r =
-      render_for_ink(image, dark, calibrated_density(dark, cal, pre, options.tone), options);
-  if (options.calibrate == 0) return r;
+  label_progress(1);
+  RenderResult r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
+  if (renders == 1) return r;
   // Keep the best render seen: a pass can overshoot where stipples rearrange.
   RenderResult best = r;
   double best_mae = calibrate_pass(cal, r, dark);
-  for (int pass = 0; pass < options.calibrate; ++pass) {
-    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, options.tone), options);
+  opts.count = r.count;  // with a pen, the solved count is the next passes' first guess
+  for (int k = 2; k <= renders; ++k) {
+    label_progress(k);
+    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
     const double mae = calibrate_pass(cal, r, dark);
     if (mae < best_mae) best = r, best_mae = mae;
   }
