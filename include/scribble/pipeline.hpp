@@ -72,7 +72,8 @@ struct RenderResult {
 RenderResult render(const Image& image, const RenderOptions& options);
 
 // Rough peak memory (bytes) of render() or stipple() on a width x height image with `points`
-// points: ~80 bytes per pixel (density maps, prefix sums, coverage) plus ~3 KiB per point
+// points: ~150 bytes per pixel (density maps, prefix sums, coverage, calibration fields;
+// measured 141 on a 12-Mpixel render with calibration, 98 without) plus ~3 KiB per point
 // (power diagram, cells, Newton system), measured on the benchmarks (docs/pipeline.md).
 double estimate_memory(int width, int height, double points);
 

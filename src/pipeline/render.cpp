@@ -7,6 +7,7 @@
 // of the point spacing), then renders again.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -142,21 +143,85 @@ double spacing(const DensityMap& dark, int count) {
   return std::sqrt(static_cast<double>(dark.width()) * dark.height() / std::max(1, count));
 }
 
+// The calibration works on a grid coarser by an integer factor f, so that the point spacing
+// is still >= kGridSpacing cells: the blurs are >= h wide anyway, and on a 12-Mpixel photo the
+// full-resolution blurs would cost far more than the render itself.
+constexpr double kGridSpacing = 6.0;
+
+struct Grid {
+  int w = 0, h = 0;         // coarse size
+  std::vector<int> x0, y0;  // full-resolution start of each coarse column / row (+ end)
+};
+
+Grid coarse_grid(int width, int height, double spacing) {
+  const int f = std::max(1, static_cast<int>(spacing / kGridSpacing));
+  Grid g;
+  g.w = std::max(1, width / f);
+  g.h = std::max(1, height / f);
+  for (int i = 0; i <= g.w; ++i) g.x0.push_back(static_cast<int>(std::int64_t(i) * width / g.w));
+  for (int j = 0; j <= g.h; ++j) g.y0.push_back(static_cast<int>(std::int64_t(j) * height / g.h));
+  return g;
+}
+
+// Box average of the darkness over each coarse cell.
+DensityMap coarse_target(const DensityMap& dark, const Grid& g) {
+  std::vector<double> v(static_cast<std::size_t>(g.w) * g.h, 0.0);
+  for (int j = 0; j < g.h; ++j) {
+    for (int i = 0; i < g.w; ++i) {
+      double sum = 0.0;
+      for (int y = g.y0[j]; y < g.y0[j + 1]; ++y)
+        for (int x = g.x0[i]; x < g.x0[i + 1]; ++x) sum += dark.at(x, y);
+      const double n = double(g.x0[i + 1] - g.x0[i]) * double(g.y0[j + 1] - g.y0[j]);
+      v[static_cast<std::size_t>(j) * g.w + i] = sum / n;
+    }
+  }
+  return DensityMap(g.w, g.h, std::move(v));
+}
+
+// Bilinear interpolation of a coarse field back to every full-resolution pixel.
+std::vector<double> upsample(const std::vector<double>& field, const Grid& g, int width,
+                             int height) {
+  std::vector<double> out(static_cast<std::size_t>(width) * height);
+  auto coord = [](double u, int n, int& i0, double& t) {
+    u = std::clamp(u, 0.0, double(n - 1));
+    i0 = std::min(static_cast<int>(u), std::max(0, n - 2));
+    t = n > 1 ? u - i0 : 0.0;
+  };
+  for (int y = 0; y < height; ++y) {
+    int j0;
+    double ty;
+    coord((y + 0.5) * g.h / height - 0.5, g.h, j0, ty);
+    const int j1 = std::min(j0 + 1, g.h - 1);
+    for (int x = 0; x < width; ++x) {
+      int i0;
+      double tx;
+      coord((x + 0.5) * g.w / width - 0.5, g.w, i0, tx);
+      const int i1 = std::min(i0 + 1, g.w - 1);
+      auto at = [&](int i, int j) { return field[static_cast<std::size_t>(j) * g.w + i]; };
+      out[static_cast<std::size_t>(y) * width + x] =
+          (1 - ty) * ((1 - tx) * at(i0, j0) + tx * at(i1, j0)) +
+          ty * ((1 - tx) * at(i0, j1) + tx * at(i1, j1));
+    }
+  }
+  return out;
+}
+
 // Returns the mean absolute error at sigma = 2h, the figure the passes minimise (at h the
 // texture of the lines themselves dominates it).
 double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap& dark) {
-  const int w = dark.width(), h = dark.height();
-  const double hs = spacing(dark, r.count);
-  const Coverage cov = rasterize_on_grid(r.drawing, w, h);
+  const Grid g = coarse_grid(dark.width(), dark.height(), spacing(dark, r.count));
+  const DensityMap target = coarse_target(dark, g);
+  const double hs = spacing(target, r.count);
+  const Coverage cov = rasterize_on_grid(r.drawing, g.w, g.h);
   EvalOptions eo;
   eo.sigmas = {hs, kLocalSigma * hs};
   eo.bins = kCurveBins;
-  const ToneReport tone = evaluate_coverage(cov, dark, eo);
+  const ToneReport tone = evaluate_coverage(cov, target, eo);
   cal.lut = update_lut(cal.lut, tone.per_sigma[0].curve);
 
   const std::vector<double> c(cov.ink.begin(), cov.ink.end());
-  const std::vector<double> bc = gaussian_blur(c, w, h, kLocalSigma * hs);
-  const std::vector<double> bt = gaussian_blur(dark.values(), w, h, kLocalSigma * hs);
+  const std::vector<double> bc = gaussian_blur(c, g.w, g.h, kLocalSigma * hs);
+  const std::vector<double> bt = gaussian_blur(target.values(), g.w, g.h, kLocalSigma * hs);
   std::vector<double> log_q(bc.size()), bin_sum(kCurveBins, 0.0), bin_n(kCurveBins, 0.0);
   std::vector<int> bin(bc.size());
   for (std::size_t i = 0; i < bc.size(); ++i) {
@@ -166,11 +231,14 @@ double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap&
     bin_n[bin[i]] += 1.0;
   }
   const double p = kDamping * (r.drawing.lines.empty() ? 1.0 : 2.0);
-  if (cal.local.empty()) cal.local.assign(bc.size(), 1.0);
+  std::vector<double> step(bc.size());
   for (std::size_t i = 0; i < bc.size(); ++i) {
     const double residual = log_q[i] - bin_sum[bin[i]] / bin_n[bin[i]];
-    cal.local[i] *= std::clamp(std::exp(p * residual), 1.0 / kMaxStep, kMaxStep);
+    step[i] = std::clamp(std::exp(p * residual), 1.0 / kMaxStep, kMaxStep);
   }
+  const std::vector<double> full = upsample(step, g, dark.width(), dark.height());
+  if (cal.local.empty()) cal.local.assign(full.size(), 1.0);
+  for (std::size_t i = 0; i < full.size(); ++i) cal.local[i] *= full[i];
   return tone.per_sigma[1].mae;
 }
 
@@ -278,7 +346,7 @@ RenderResult render(const Image& image, const RenderOptions& options) {
 }
 
 double estimate_memory(int width, int height, double points) {
-  return 80.0 * width * static_cast<double>(height) + 3072.0 * points + 64e6;
+  return 150.0 * width * static_cast<double>(height) + 3072.0 * points + 64e6;
 }
 
 }  // namespace scribble
