@@ -184,7 +184,8 @@ int main(int argc, char** argv) {
     }
   }
   // Contact sheet of the first photo: the original then each style without pre-processing
-  // (top row); the pre-processed image then each style with it (bottom row).
+  // (top row); the pre-processed image then each style with it (middle row); with
+  // --calibrate, the original then each style calibrated (bottom row).
   const Input& photo = inputs[1];
   std::vector<Coverage> tiles;
   Coverage orig{photo.image.width, photo.image.height, {}};
@@ -196,6 +197,11 @@ int main(int argc, char** argv) {
     tiles.push_back(downscale(p ? pc : orig, 2));
     for (const Row& r : rows)
       if (r.input == photo.name && r.pre == p && r.calibrate == 0) tiles.push_back(r.coverage);
+  }
+  if (calibrate > 0) {  // third row: the original, then each style calibrated
+    tiles.push_back(downscale(orig, 2));
+    for (const Row& r : rows)
+      if (r.input == photo.name && r.calibrate > 0) tiles.push_back(r.coverage);
   }
   write_sheet(tiles, 13, out_dir + "/contact-" + photo.name + ".png");
   write_curves(rows, photo.name, out_dir + "/curves-" + photo.name + ".png");
