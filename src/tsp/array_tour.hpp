@@ -64,15 +64,22 @@ class ArrayTour {
       len = n_ - len;
       reversed_ = !reversed_;
     }
-    for (int s = len / 2; s > 0; --s) {
-      const int ci = order_[i];
-      const int cj = order_[j];
-      order_[i] = cj;
-      pos_[cj] = i;
-      order_[j] = ci;
-      pos_[ci] = j;
-      if (++i == n_) i = 0;
-      if (--j < 0) j = n_ - 1;
+    // Swap pairs inward, in runs that do not wrap around the array ends.
+    for (int left = len / 2; left > 0;) {
+      const int run = std::min({left, n_ - i, j + 1});
+      int* const order = order_.data();
+      int* const pos = pos_.data();
+      for (int s = 0; s < run; ++s, ++i, --j) {
+        const int ci = order[i];
+        const int cj = order[j];
+        order[i] = cj;
+        pos[cj] = i;
+        order[j] = ci;
+        pos[ci] = j;
+      }
+      left -= run;
+      if (i == n_) i = 0;
+      if (j < 0) j = n_ - 1;
     }
   }
   // The cities in forward order starting from at(0).

@@ -2,8 +2,10 @@
 // sequential 3-opt move, i.e. Lin & Kernighan (1973) to depth 3 with full breadth: for each
 // dirty city t1 and both tour neighbours t2, t3 ranges over the neighbours of t2 with positive
 // partial gain, t4 over both tour neighbours of t3, t5 over the neighbours of t4, t6 over the
-// valid tour neighbours of t5. The best closing gain is applied; failing that, the best open
-// two-flip state is extended Lin-Kernighan style (breadth 1, depth 50) with tentative flips.
+// valid tour neighbours of t5. The best closing gain is applied. Failing that, either a
+// Lin-Kernighan step with tentative flips (standard and Mak & Morton 1993 moves, breadth at the
+// first two levels with backtracking, depth 50 -- the scheme of Applegate, Bixby, Chvatal &
+// Cook's linkern) or, cheaper, the breadth-1 extension of the best open two-flip state.
 // Don't-look bits (Bentley 1992) as a queue of dirty cities. Kicks (Martin, Otto & Felten
 // 1991; Applegate, Cook & Rohe 2003, "Chained Lin-Kernighan for large TSPs"): segment-local
 // and neighbour-local double bridges, repaired locally from their 8 endpoints and rolled back
@@ -16,6 +18,7 @@ namespace scribble::detail {
 
 namespace {
 constexpr int kWalkFallbackSegment = 50;
+constexpr int kLkMaxDepth = 50;
 }  // namespace
 
 OrOpt::OrOpt(const Metric& d, const std::vector<int>& order, const std::vector<int>& nbr, int k,
@@ -121,7 +124,10 @@ bool OrOpt::improve(int t1) {
   best.gain = eps_;
   search(t1, true, best, open);
   search(t1, false, best, open);
-  if (best.type == 0) return open.type != 0 && deepen(open);
+  if (best.type == 0) {
+    if (!use_lk_) return open.type != 0 && deepen(open);
+    return lk(t1);
+  }
   apply(best);
   const int count = best.type == 1 ? 4 : 6;
   for (int i = 0; i < count; ++i) push(best.t[i]);
@@ -205,6 +211,134 @@ bool OrOpt::deepen(const Move& open) {
   length_ -= best_close;
   for (int c : touched_) push(c);
   return true;
+}
+
+bool OrOpt::lk(int t1) {
+  for (int dir = 0; dir < 2; ++dir) {
+    lk_fwd_ = dir == 0;
+    lk_base_ = t1;
+    lk_e_ = nx(lk_fwd_, t1);
+    chain_.clear();
+    added_.clear();
+    touched_.assign({t1, lk_e_});
+    lk_best_ = eps_;
+    lk_best_flips_ = 0;
+    if (!lk_step(0, d_(t1, lk_e_))) continue;
+    while (chain_.size() > lk_best_flips_) {
+      tour_.reverse(chain_.back().second, chain_.back().first);
+      chain_.pop_back();
+    }
+    if (logging_) log_.insert(log_.end(), chain_.begin(), chain_.end());
+    length_ -= lk_best_;
+    const std::size_t keep = 2 + 2 * lk_best_flips_;
+    for (std::size_t i = 0; i < keep; ++i) push(touched_[i]);
+    return true;
+  }
+  return false;
+}
+
+bool OrOpt::lk_step(int level, double gain) {
+  struct Cand {
+    int t, s;
+    bool mm;
+    double g;
+  };
+  constexpr int kMaxCand = 64;
+  Cand cand[kMaxCand];  // sorted by decreasing partial gain
+  int m = 0;
+  const bool fwd = lk_fwd_;
+  const int base = lk_base_, e = lk_e_;
+  auto tabu = [&](int a, int b) {
+    for (const auto& [u, v] : added_) {
+      if ((u == a && v == b) || (u == b && v == a)) return true;
+    }
+    return false;
+  };
+  // Standard moves add (e, t) and remove (t, pv t); Mak-Morton moves add (base, t) and remove
+  // (t, nx t). Candidates t come from the neighbour list of e resp. base.
+  auto collect = [&](int from, int skip1, int skip2, bool mm) {
+    const int* row = nbr_.data() + static_cast<std::size_t>(from) * k_;
+    const double* rd = nbr_d_.data() + static_cast<std::size_t>(from) * k_;
+    for (int i = 0; i < k_ && m < kMaxCand; ++i) {
+      const int t = row[i];
+      if (t < 0) break;
+      const double g1 = gain - rd[i];
+      if (g1 <= eps_) break;
+      if (t == skip1 || t == skip2) continue;
+      const int s = mm ? nx(fwd, t) : pv(fwd, t);
+      const Cand c{t, s, mm, g1 + d_(t, s)};
+      int j = m++;
+      while (j > 0 && cand[j - 1].g < c.g) {
+        cand[j] = cand[j - 1];
+        --j;
+      }
+      cand[j] = c;
+    }
+  };
+  collect(e, base, nx(fwd, e), false);
+  collect(base, e, pv(fwd, base), true);
+  const int breadth = level < kLkLevels ? breadth_[level] : 1;
+  int tried = 0;
+  for (int i = 0; i < m && tried < breadth; ++i) {
+    const Cand& c = cand[i];
+    if (tabu(c.t, c.s)) continue;  // checked only for the candidates reached
+    // Standard: reverse e..s (the free end moves to s). Mak-Morton: reverse s..base (the
+    // fixed end moves to s).
+    int a = c.mm ? c.s : e, b = c.mm ? base : c.s;
+    if (!fwd) std::swap(a, b);
+    if (tour_.reverse_cost(a, b) > max_probe_) continue;
+    ++tried;
+    {
+      // A leaf (no candidate can pass the gain criterion one level down): close without
+      // flipping.
+      const int nb = c.mm ? c.s : base, ne2 = c.mm ? e : c.s;
+      const double close = c.g - d_(nb, ne2);
+      const bool deeper =
+          level + 1 < kLkMaxDepth && (c.g - nbr_d_[static_cast<std::size_t>(ne2) * k_] > eps_ ||
+                                      c.g - nbr_d_[static_cast<std::size_t>(nb) * k_] > eps_);
+      if (!deeper) {
+        if (close > lk_best_) {
+          // Apply it: the caller keeps the chain up to here.
+          tour_.reverse(a, b);
+          chain_.emplace_back(a, b);
+          added_.emplace_back(c.mm ? base : e, c.t);
+          touched_.push_back(c.t);
+          touched_.push_back(c.s);
+          lk_base_ = nb;
+          lk_e_ = ne2;
+          lk_best_ = close;
+          lk_best_flips_ = chain_.size();
+          return true;
+        }
+        continue;
+      }
+    }
+    tour_.reverse(a, b);
+    chain_.emplace_back(a, b);
+    added_.emplace_back(c.mm ? base : e, c.t);
+    touched_.push_back(c.t);
+    touched_.push_back(c.s);
+    if (c.mm) {
+      lk_base_ = c.s;
+    } else {
+      lk_e_ = c.s;
+    }
+    const double close = c.g - d_(lk_base_, lk_e_);
+    if (close > lk_best_) {
+      lk_best_ = close;
+      lk_best_flips_ = chain_.size();
+    }
+    if (level + 1 < kLkMaxDepth) lk_step(level + 1, c.g);
+    if (lk_best_flips_ > 0) return true;
+    tour_.reverse(b, a);
+    chain_.pop_back();
+    added_.pop_back();
+    touched_.pop_back();
+    touched_.pop_back();
+    lk_base_ = base;
+    lk_e_ = e;
+  }
+  return false;
 }
 
 bool OrOpt::kick(Rng& rng, int max_segment) {

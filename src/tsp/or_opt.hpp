@@ -1,6 +1,7 @@
 // Or-opt local search: sequential 3-opt moves (LK to depth 3, which include 2-opt and
-// Or-opt segment moves) plus an LK continuation, over neighbour lists with don't-look bits;
-// double-bridge kicks with local repair and rollback.
+// Or-opt segment moves) plus a backtracking Lin-Kernighan step (or a cheap breadth-1 LK
+// continuation), over neighbour lists with don't-look bits; double-bridge kicks with local
+// repair and rollback.
 #pragma once
 
 #include <cstdint>
@@ -64,6 +65,14 @@ class OrOpt {
   bool walk_kick(Rng& rng, int steps);
 
   double length() const { return length_; }
+  // How a city without an improving 3-opt move is searched further: with `lk` the
+  // backtracking Lin-Kernighan step (breadth `first` at its first level, `second` at the second,
+  // 1 beyond), else the cheap breadth-1 continuation of the best open 3-opt state.
+  void set_search(bool lk, int first = 5, int second = 3) {
+    use_lk_ = lk;
+    breadth_[0] = first;
+    breadth_[1] = second;
+  }
   std::vector<int> order() const { return tour_.order(); }
 
  private:
@@ -95,6 +104,13 @@ class OrOpt {
   // while the partial gain is positive, up to kMaxDepth exchanges, then keeps the best closed
   // prefix or undoes everything.
   bool deepen(const Move& open);
+  // Lin-Kernighan step from t1 (both tour neighbours as t2) with tentative flips: standard
+  // moves (the free end moves) and Mak-Morton moves (the fixed end moves), the candidates of a
+  // level ordered by their partial gain, breadth_ of them tried at the first levels
+  // (backtracking while nothing improved), 1 beyond, up to 50 flips; the first descent that
+  // closes with a gain is kept up to its best closing prefix.
+  bool lk(int t1);
+  bool lk_step(int level, double gain);
   // a [b1..b2][c1..c2][d1..d2] e -> a [d1..d2][c1..c2][b1..b2] e, then repair and keep or undo.
   bool double_bridge(int a, int b2, int c2, int d2);
   void search(int t1, bool fwd, Move& best, Move& open) const;
@@ -111,10 +127,19 @@ class OrOpt {
   std::deque<int> queue_;
   std::vector<char> queued_;
   bool logging_ = false;
+  bool use_lk_ = true;
+  static constexpr int kLkLevels = 2;
+  int breadth_[kLkLevels] = {5, 3};
   std::vector<std::pair<int, int>> log_;
   std::vector<std::pair<int, int>> chain_;  // flips of the current deepening
   std::vector<std::pair<int, int>> added_;  // edges added by it
   std::vector<int> touched_;
+  // State of the LK step: the tour path runs from lk_e_ = nx(lk_base_) around to lk_base_.
+  bool lk_fwd_ = true;
+  int lk_base_ = 0;
+  int lk_e_ = 0;
+  double lk_best_ = 0.0;
+  std::size_t lk_best_flips_ = 0;
 };
 
 }  // namespace scribble::detail

@@ -1,9 +1,10 @@
 // Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree), greedy
-// edge matching, Or-opt local search (sequential 3-opt + LK continuation) with don't-look bits,
-// then chained Or-opt: double-bridge kicks (alternately segment-local and neighbour-local)
-// with local repair (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003) until the time
-// budget or the kick count runs out; a final pass removes any crossing. Up to 12 distinct
-// points are solved exactly (Held-Karp). See docs/tsp.md.
+// edge matching, Or-opt local search (sequential 3-opt + backtracking Lin-Kernighan step) with
+// don't-look bits, then chained local search (Martin, Otto & Felten 1991; Applegate, Cook &
+// Rohe 2003): 2n cheap double-bridge kicks (alternately segment-local and neighbour-local,
+// repaired by 3-opt + a breadth-1 LK continuation), then segment kicks repaired by the full LK
+// step, until the time budget or the kick count runs out; a final pass removes any crossing.
+// Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -25,8 +26,17 @@ using detail::MetricKind;
 
 constexpr int kNeighbors = 10;    // candidate list length
 constexpr int kPerQuadrant = 2;   // of which up to 2 nearest per quadrant
-constexpr int kKickSegment = 50;  // segment kicks: three segments of 1..50 cities
+constexpr int kKickSegment = 50;  // cheap segment kicks: three segments of 1..50 cities
 constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a random city
+// LK breadth at the first two levels: first local search, kick repair.
+constexpr int kInitBreadth[2] = {3, 1};
+constexpr int kKickBreadth[2] = {5, 3};
+constexpr int kCheapKicksPerCity = 2;  // cheap kicks before the LK kicks
+// LK-repaired segment kicks: segments of 1..L cities, L = 2e4 / sqrt(n) clamped to 50..400
+// (400 at ~2.5k cities, ~170 at 13.5k; tuned on the TSPLIB set of docs/tsp.md).
+constexpr double kLkSegmentScale = 2e4;
+constexpr double kLkSegmentMin = 50.0;
+constexpr double kLkSegmentMax = 400.0;
 // Tentative LK reversals are limited to kProbeFactor * sqrt(n) swaps (no limit below ~10^5
 // cities, where the shorter side is always smaller).
 constexpr double kProbeFactor = 25.0;
@@ -122,6 +132,7 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
         std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
     detail::OrOpt search(d, order, nbr, k, eps, max_probe);
     search.push_all();
+    search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
     double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
     search.run([&](std::size_t queued) {
       const double done = 1.0 - static_cast<double>(queued) / n;
@@ -129,6 +140,15 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
       report_progress(options.progress, "tour", shown);
     });
     result.initial_length = search.length();
+
+    // Kicks: first kCheapKicksPerCity * n of the old, cheap kind (alternately segment-local and
+    // neighbour-local, repaired by 3-opt + the breadth-1 continuation) -- tens of thousands per
+    // second, the best use of short budgets -- then segment kicks repaired by the backtracking
+    // LK step, ~20x dearer each but far more effective once the cheap ones stagnate.
+    const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
+    const int lk_segment = static_cast<int>(std::clamp(
+        kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
+    search.set_search(false);
 
     detail::Rng rng(options.seed);
     std::int64_t kicks = 0;
@@ -142,12 +162,17 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
         }
         report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
       }
-      // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
-      // tour-distant parts that are close in the plane (they end stagnation at long budgets).
-      if (kicks % 2 == 1) {
-        search.walk_kick(rng, kWalkSteps);
+      if (kicks < cheap_kicks) {
+        // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
+        // tour-distant parts that are close in the plane.
+        if (kicks % 2 == 1) {
+          search.walk_kick(rng, kWalkSteps);
+        } else {
+          search.kick(rng, kKickSegment);
+        }
       } else {
-        search.kick(rng, kKickSegment);
+        if (kicks == cheap_kicks) search.set_search(true, kKickBreadth[0], kKickBreadth[1]);
+        search.kick(rng, lk_segment);
       }
       ++kicks;
     }

@@ -11,6 +11,7 @@
 #include "tsp/exact.hpp"
 #include "tsp/metric.hpp"
 #include "tsp/neighbors.hpp"
+#include "tsp/or_opt.hpp"
 
 namespace scribble::detail {
 namespace {
@@ -115,6 +116,64 @@ TEST(Uncross, RemovesEveryCrossingOfAGreedyTour) {
     const auto fixed = tour.order();
     EXPECT_EQ(proper_crossings(p, fixed), 0);
     EXPECT_LT(closed_length(d, fixed), closed_length(d, order));
+  }
+}
+
+TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
+  for (const bool integral : {false, true}) {
+    const auto p = clustered_points(1500, 6);
+    const Metric d(integral ? MetricKind::euc_2d : MetricKind::euclid, p);
+    const auto nbr = quadrant_neighbors(p, 10, 2);
+    const auto start = greedy_tour(p, d, nbr, 10);
+    const double eps = integral ? 0.5 : 1e-7;
+    OrOpt cheap(d, start, nbr, 10, eps, 1500);
+    cheap.set_search(false);
+    cheap.push_all();
+    cheap.run([](std::size_t) {});
+    OrOpt lk(d, start, nbr, 10, eps, 1500);
+    lk.set_search(true, 5, 3);
+    lk.push_all();
+    lk.run([](std::size_t) {});
+    // The tracked length is the length of the tour, after the search and after kicks that
+    // are kept or rolled back.
+    EXPECT_NEAR(lk.length(), closed_length(d, lk.order()), 1e-6 * lk.length());
+    // Both are local optima: no improving 2-opt move is left that the gain criterion admits
+    // (remove (a, succ a) and (c, succ c) for a candidate c of a with d(a, succ a) > d(a, c),
+    // succ = next or prev).
+    for (const OrOpt* search : {&cheap, &lk}) {
+      const std::vector<int> order = search->order();
+      const int m = static_cast<int>(order.size());
+      std::vector<int> next(order.size()), prev(order.size());
+      for (int i = 0; i < m; ++i) {
+        next[order[i]] = order[(i + 1) % m];
+        prev[order[(i + 1) % m]] = order[i];
+      }
+      int improving = 0;
+      for (const std::vector<int>* succ : {&next, &prev}) {
+        for (int a = 0; a < m; ++a) {
+          const int b = (*succ)[a];
+          for (int s = 0; s < 10; ++s) {
+            const int c = nbr[static_cast<std::size_t>(a) * 10 + s];
+            if (c < 0 || c == b || (*succ)[c] == a || d(a, b) - d(a, c) <= eps) continue;
+            const int e = (*succ)[c];
+            if (d(a, b) + d(c, e) - d(a, c) - d(b, e) > eps) ++improving;
+          }
+        }
+      }
+      EXPECT_EQ(improving, 0);
+    }
+    Rng rng(3);
+    int kept = 0;
+    for (int i = 0; i < 300; ++i) {
+      const double before = lk.length();
+      if (lk.kick(rng, 100)) ++kept;
+      EXPECT_LE(lk.length(), before + 1e-9 * before);
+    }
+    EXPECT_GT(kept, 0);
+    EXPECT_NEAR(lk.length(), closed_length(d, lk.order()), 1e-6 * lk.length());
+    std::vector<int> sorted = lk.order();
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
   }
 }
 

@@ -157,25 +157,32 @@ TEST(Tour, QualityOnUniformPoints) {
   // above; Or-opt with kicks should be within ~8% of the asymptotic value.
   const int n = 2000;
   const auto p = random_points(n, 21);
-  const TourResult r = solve_tour_result(p, fixed_kicks(20000));
+  // 2n cheap kicks, then LK-repaired ones.
+  const TourResult r = solve_tour_result(p, fixed_kicks(5000));
   const double bhh = 0.7124 * std::sqrt(n * 1000.0 * 1000.0);
   EXPECT_LT(r.length, 1.08 * bhh);
   EXPECT_LE(r.length, r.initial_length);
-  EXPECT_EQ(r.kicks, 20000);
+  EXPECT_EQ(r.kicks, 5000);
+  // The LK kicks pay off: more of them give a shorter tour.
+  const TourResult cheap = solve_tour_result(p, fixed_kicks(2 * n));
+  EXPECT_LT(r.length, cheap.length);
 }
 
 TEST(Tour, DeterministicForSeedAndKicks) {
   const auto p = random_points(2000, 31);
-  const auto a = solve_tour(p, fixed_kicks(2000, 9));
-  const auto b = solve_tour(p, fixed_kicks(2000, 9));
+  // 2000 cities: the first 4000 kicks are cheap ones, the rest LK-repaired.
+  const auto a = solve_tour(p, fixed_kicks(4500, 9));
+  const auto b = solve_tour(p, fixed_kicks(4500, 9));
   EXPECT_EQ(a, b);
-  // A timed run is reproduced by the kick count it reports.
-  TourOptions timed;
-  timed.time_limit = 0.05;
-  timed.seed = 4;
-  const TourResult r = solve_tour_result(p, timed);
-  const auto again = solve_tour(p, fixed_kicks(r.kicks, 4));
-  EXPECT_EQ(r.order, again);
+  // A timed run is reproduced by the kick count it reports, in either kick phase.
+  for (double limit : {0.05, 0.25}) {
+    TourOptions timed;
+    timed.time_limit = limit;
+    timed.seed = 4;
+    const TourResult r = solve_tour_result(p, timed);
+    const auto again = solve_tour(p, fixed_kicks(r.kicks, 4));
+    EXPECT_EQ(r.order, again) << limit << " s, " << r.kicks << " kicks";
+  }
 }
 
 TEST(Tour, ProgressAndCancellation) {
