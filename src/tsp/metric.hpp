@@ -26,7 +26,7 @@ class Metric {
       case MetricKind::euclid:
         return std::sqrt(dx * dx + dy * dy);
       case MetricKind::euc_2d:
-        return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
+        return nint(std::sqrt(dx * dx + dy * dy));
       case MetricKind::ceil_2d:
         return std::ceil(std::sqrt(dx * dx + dy * dy));
       case MetricKind::att: {
@@ -50,6 +50,10 @@ class Metric {
 
  private:
   [[gnu::noinline]] double geo(int i, int j) const;
+  // floor(v + 0.5) for v >= 0; the integer conversion is cheaper than floor without SSE4.1.
+  static double nint(double v) {
+    return v < 4e15 ? static_cast<double>(static_cast<std::int64_t>(v + 0.5)) : std::floor(v + 0.5);
+  }
 
   MetricKind kind_;
   std::vector<double> x_, y_;  // coordinates; latitude/longitude in radians for GEO

@@ -30,7 +30,8 @@ OrOpt::OrOpt(const Metric& d, const std::vector<int>& order, const std::vector<i
       k_(k),
       eps_(eps),
       max_probe_(max_probe),
-      queued_(order.size(), 0) {
+      queued_(order.size(), 0),
+      added_deg_(order.size(), 0) {
   length_ = closed_length(d, order);
   for (std::size_t i = 0; i < nbr.size(); ++i) {
     if (nbr[i] >= 0) nbr_d_[i] = d(static_cast<int>(i / static_cast<std::size_t>(k)), nbr[i]);
@@ -213,13 +214,21 @@ bool OrOpt::deepen(const Move& open) {
   return true;
 }
 
+void OrOpt::clear_added() {
+  for (const auto& [u, v] : lk_added_) {
+    --added_deg_[u];
+    --added_deg_[v];
+  }
+  lk_added_.clear();
+}
+
 bool OrOpt::lk(int t1) {
   for (int dir = 0; dir < 2; ++dir) {
     lk_fwd_ = dir == 0;
     lk_base_ = t1;
     lk_e_ = nx(lk_fwd_, t1);
     chain_.clear();
-    added_.clear();
+    clear_added();
     touched_.assign({t1, lk_e_});
     lk_best_ = eps_;
     lk_best_flips_ = 0;
@@ -232,8 +241,10 @@ bool OrOpt::lk(int t1) {
     length_ -= lk_best_;
     const std::size_t keep = 2 + 2 * lk_best_flips_;
     for (std::size_t i = 0; i < keep; ++i) push(touched_[i]);
+    clear_added();
     return true;
   }
+  clear_added();
   return false;
 }
 
@@ -244,12 +255,14 @@ bool OrOpt::lk_step(int level, double gain) {
     double g;
   };
   constexpr int kMaxCand = 64;
-  Cand cand[kMaxCand];  // sorted by decreasing partial gain
+  Cand cand[kMaxCand];  // in collection order; taken by decreasing partial gain, ties in order
   int m = 0;
+  int first = -1;  // the best candidate (first of equals)
   const bool fwd = lk_fwd_;
   const int base = lk_base_, e = lk_e_;
   auto tabu = [&](int a, int b) {
-    for (const auto& [u, v] : added_) {
+    if (added_deg_[a] == 0 || added_deg_[b] == 0) return false;
+    for (const auto& [u, v] : lk_added_) {
       if ((u == a && v == b) || (u == b && v == a)) return true;
     }
     return false;
@@ -266,20 +279,26 @@ bool OrOpt::lk_step(int level, double gain) {
       if (g1 <= eps_) break;
       if (t == skip1 || t == skip2) continue;
       const int s = mm ? nx(fwd, t) : pv(fwd, t);
-      const Cand c{t, s, mm, g1 + d_(t, s)};
-      int j = m++;
-      while (j > 0 && cand[j - 1].g < c.g) {
-        cand[j] = cand[j - 1];
-        --j;
-      }
-      cand[j] = c;
+      cand[m] = Cand{t, s, mm, g1 + d_(t, s)};
+      if (first < 0 || cand[m].g > cand[first].g) first = m;
+      ++m;
     }
   };
   collect(e, base, nx(fwd, e), false);
   collect(base, e, pv(fwd, base), true);
   const int breadth = level < kLkLevels ? breadth_[level] : 1;
   int tried = 0;
-  for (int i = 0; i < m && tried < breadth; ++i) {
+  std::uint64_t taken = 0;  // bit i: cand[i] already considered (kMaxCand <= 64)
+  for (int pick = 0; pick < m && tried < breadth; ++pick) {
+    // Selection instead of sorting: usually only the first one or few are needed.
+    int i = first;
+    if (pick > 0) {
+      i = -1;
+      for (int j = 0; j < m; ++j) {
+        if (!((taken >> j) & 1u) && (i < 0 || cand[j].g > cand[i].g)) i = j;
+      }
+    }
+    taken |= std::uint64_t{1} << i;
     const Cand& c = cand[i];
     if (tabu(c.t, c.s)) continue;  // checked only for the candidates reached
     // Standard: reverse e..s (the free end moves to s). Mak-Morton: reverse s..base (the
@@ -301,7 +320,7 @@ bool OrOpt::lk_step(int level, double gain) {
           // Apply it: the caller keeps the chain up to here.
           tour_.reverse(a, b);
           chain_.emplace_back(a, b);
-          added_.emplace_back(c.mm ? base : e, c.t);
+          add_edge(c.mm ? base : e, c.t);
           touched_.push_back(c.t);
           touched_.push_back(c.s);
           lk_base_ = nb;
@@ -315,7 +334,7 @@ bool OrOpt::lk_step(int level, double gain) {
     }
     tour_.reverse(a, b);
     chain_.emplace_back(a, b);
-    added_.emplace_back(c.mm ? base : e, c.t);
+    add_edge(c.mm ? base : e, c.t);
     touched_.push_back(c.t);
     touched_.push_back(c.s);
     if (c.mm) {
@@ -332,7 +351,9 @@ bool OrOpt::lk_step(int level, double gain) {
     if (lk_best_flips_ > 0) return true;
     tour_.reverse(b, a);
     chain_.pop_back();
-    added_.pop_back();
+    --added_deg_[lk_added_.back().first];
+    --added_deg_[lk_added_.back().second];
+    lk_added_.pop_back();
     touched_.pop_back();
     touched_.pop_back();
     lk_base_ = base;
@@ -356,6 +377,7 @@ bool OrOpt::walk_kick(Rng& rng, int steps) {
   if (n < 8) return false;
   int c[4];
   c[0] = rng.below(n);
+  if (!kick_city_.empty()) c[0] = kick_city_[c[0]];
   for (int i = 1; i < 4; ++i) {
     int cur = c[0];
     for (int s = 0; s < steps; ++s) {

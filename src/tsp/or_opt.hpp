@@ -64,6 +64,10 @@ class OrOpt {
   // kick is made instead.
   bool walk_kick(Rng& rng, int steps);
 
+  // Walk kicks draw their first city as a number in 0..n-1; with `city` set, that number is
+  // mapped through it (the caller renumbers the cities and passes the inverse, so the kicks,
+  // and hence the tours, do not depend on the numbering).
+  void set_kick_cities(std::vector<int> city) { kick_city_ = std::move(city); }
   double length() const { return length_; }
   // How a city without an improving 3-opt move is searched further: with `lk` the
   // backtracking Lin-Kernighan step (breadth `first` at its first level, `second` at the second,
@@ -111,6 +115,13 @@ class OrOpt {
   // closes with a gain is kept up to its best closing prefix.
   bool lk(int t1);
   bool lk_step(int level, double gain);
+  // The LK step's added edges, with a count per city so most tabu checks are O(1).
+  void add_edge(int a, int b) {
+    lk_added_.emplace_back(a, b);
+    ++added_deg_[a];
+    ++added_deg_[b];
+  }
+  void clear_added();
   // a [b1..b2][c1..c2][d1..d2] e -> a [d1..d2][c1..c2][b1..b2] e, then repair and keep or undo.
   bool double_bridge(int a, int b2, int c2, int d2);
   void search(int t1, bool fwd, Move& best, Move& open) const;
@@ -126,13 +137,16 @@ class OrOpt {
   double length_ = 0.0;
   std::deque<int> queue_;
   std::vector<char> queued_;
+  std::vector<int> kick_city_;
   bool logging_ = false;
   bool use_lk_ = true;
   static constexpr int kLkLevels = 2;
   int breadth_[kLkLevels] = {5, 3};
   std::vector<std::pair<int, int>> log_;
-  std::vector<std::pair<int, int>> chain_;  // flips of the current deepening
-  std::vector<std::pair<int, int>> added_;  // edges added by it
+  std::vector<std::pair<int, int>> chain_;     // flips of the current deepening
+  std::vector<std::pair<int, int>> added_;     // edges added by it
+  std::vector<std::pair<int, int>> lk_added_;  // edges added by the LK step
+  std::vector<int> added_deg_;                 // per city: its edges in lk_added_
   std::vector<int> touched_;
   // State of the LK step: the tour path runs from lk_e_ = nx(lk_base_) around to lk_base_.
   bool lk_fwd_ = true;

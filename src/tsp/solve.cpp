@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <numeric>
+#include <utility>
 
 #include "scribble/error.hpp"
 #include "scribble/tsp.hpp"
@@ -128,9 +129,31 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
       extent = std::max({extent, std::fabs(p.x - points[0].x), std::fabs(p.y - points[0].y)});
     }
     const double eps = d.integral() ? 0.5 : 1e-10 * extent;
+
+    // Renumber the cities in greedy-tour order (city i is order[i]): tour neighbours then have
+    // nearby numbers, so reversals, position look-ups, coordinates and neighbour rows touch
+    // nearby memory (a few per cent faster at 10^4 cities). Mapped back at the end.
+    const std::vector<int> label = order;
+    std::vector<int> inverse(static_cast<std::size_t>(n));
+    std::vector<Point> relabelled(static_cast<std::size_t>(n));
+    {
+      for (int i = 0; i < n; ++i) inverse[label[i]] = i;
+      std::vector<int> nbr2(nbr.size());
+      for (int i = 0; i < n; ++i) {
+        relabelled[i] = points[label[i]];
+        const int* row = nbr.data() + static_cast<std::size_t>(label[i]) * k;
+        int* out = nbr2.data() + static_cast<std::size_t>(i) * k;
+        for (int s = 0; s < k; ++s) out[s] = row[s] < 0 ? -1 : inverse[row[s]];
+      }
+      nbr.swap(nbr2);
+      std::iota(order.begin(), order.end(), 0);
+    }
+    const Metric dl(kind, relabelled);
+
     const int max_probe = static_cast<int>(
         std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
-    detail::OrOpt search(d, order, nbr, k, eps, max_probe);
+    detail::OrOpt search(dl, order, nbr, k, eps, max_probe);
+    search.set_kick_cities(std::move(inverse));
     search.push_all();
     search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
     double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
@@ -178,6 +201,7 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
     }
     result.kicks = kicks;
     order = search.order();
+    for (int& c : order) c = label[c];
     if (kind == MetricKind::euclid) {
       detail::ArrayTour tour(order);
       detail::uncross(points, tour);

@@ -1,8 +1,10 @@
 // Solver internals: the array tour's reversal semantics, k-d tree neighbour lists against
-// brute force, the greedy construction, and the uncrossing pass on tours that do cross.
+// brute force, the greedy construction, the uncrossing pass on tours that do cross, and the
+// EUC_2D rounding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "support/synthetic.hpp"
@@ -175,6 +177,26 @@ TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
     std::sort(sorted.begin(), sorted.end());
     for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
   }
+}
+
+TEST(Metric, Euc2dRoundsToNearestLikeFloorOfHalfUp) {
+  // The integer-conversion nint must agree with floor(d + 0.5) on exact halves and on
+  // distances too large for the conversion.
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> coord(-1e4, 1e4);
+  std::vector<Point> pts{{0, 0}, {0.5, 0}, {1.5, 0}, {2.5, 0}, {3e17, 0}, {-4e17, 1}};
+  for (int i = 0; i < 200; ++i) pts.push_back({coord(gen), coord(gen)});
+  const Metric d(MetricKind::euc_2d, pts);
+  const int n = static_cast<int>(pts.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; j += 7) {
+      const double dx = pts[i].x - pts[j].x, dy = pts[i].y - pts[j].y;
+      EXPECT_EQ(d(i, j), std::floor(std::sqrt(dx * dx + dy * dy) + 0.5)) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(d(0, 1), 1.0);
+  EXPECT_EQ(d(0, 2), 2.0);
+  EXPECT_EQ(d(0, 3), 3.0);
 }
 
 TEST(Exact, HeldKarpBeatsEveryRotationOfTheIdentity) {
