@@ -13,6 +13,7 @@
 #include "tsp/or_opt.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace scribble::detail {
 
@@ -256,6 +257,7 @@ bool OrOpt::lk_step(int level, double gain) {
   };
   constexpr int kMaxCand = 64;
   Cand cand[kMaxCand];  // in collection order; taken by decreasing partial gain, ties in order
+  double cg[kMaxCand];  // cand[i].g, or -inf once cand[i] has been considered
   int m = 0;
   int first = -1;  // the best candidate (first of equals)
   const bool fwd = lk_fwd_;
@@ -269,18 +271,29 @@ bool OrOpt::lk_step(int level, double gain) {
   };
   // Standard moves add (e, t) and remove (t, pv t); Mak-Morton moves add (base, t) and remove
   // (t, nx t). Candidates t come from the neighbour list of e resp. base.
-  auto collect = [&](int from, int skip1, int skip2, bool mm) {
-    const int* row = nbr_.data() + static_cast<std::size_t>(from) * k_;
-    const double* rd = nbr_d_.data() + static_cast<std::size_t>(from) * k_;
-    for (int i = 0; i < k_ && m < kMaxCand; ++i) {
+  // Members in locals, and the lambda inlined: the stores to cand must not force reloads.
+  const int k = k_;
+  const double eps = eps_;
+  const int* const nbr = nbr_.data();
+  const double* const nbr_d = nbr_d_.data();
+  double first_g = 0.0;  // cand[first].g
+  auto collect = [&](int from, int skip1, int skip2, bool mm) __attribute__((always_inline)) {
+    const int* row = nbr + static_cast<std::size_t>(from) * k;
+    const double* rd = nbr_d + static_cast<std::size_t>(from) * k;
+    for (int i = 0; i < k && m < kMaxCand; ++i) {
       const int t = row[i];
       if (t < 0) break;
       const double g1 = gain - rd[i];
-      if (g1 <= eps_) break;
+      if (g1 <= eps) break;
       if (t == skip1 || t == skip2) continue;
       const int s = mm ? nx(fwd, t) : pv(fwd, t);
-      cand[m] = Cand{t, s, mm, g1 + d_(t, s)};
-      if (first < 0 || cand[m].g > cand[first].g) first = m;
+      const double g = g1 + d_(t, s);
+      cand[m] = Cand{t, s, mm, g};
+      cg[m] = g;
+      if (first < 0 || g > first_g) {
+        first = m;
+        first_g = g;
+      }
       ++m;
     }
   };
@@ -288,17 +301,20 @@ bool OrOpt::lk_step(int level, double gain) {
   collect(base, e, pv(fwd, base), true);
   const int breadth = level < kLkLevels ? breadth_[level] : 1;
   int tried = 0;
-  std::uint64_t taken = 0;  // bit i: cand[i] already considered (kMaxCand <= 64)
   for (int pick = 0; pick < m && tried < breadth; ++pick) {
     // Selection instead of sorting: usually only the first one or few are needed.
     int i = first;
     if (pick > 0) {
-      i = -1;
+      // The best gain kept in a register (not reloaded through i): taken ones are -inf.
+      double best = -std::numeric_limits<double>::infinity();
       for (int j = 0; j < m; ++j) {
-        if (!((taken >> j) & 1u) && (i < 0 || cand[j].g > cand[i].g)) i = j;
+        if (cg[j] > best) {
+          best = cg[j];
+          i = j;
+        }
       }
     }
-    taken |= std::uint64_t{1} << i;
+    cg[i] = -std::numeric_limits<double>::infinity();
     const Cand& c = cand[i];
     if (tabu(c.t, c.s)) continue;  // checked only for the candidates reached
     // Standard: reverse e..s (the free end moves to s). Mak-Morton: reverse s..base (the
