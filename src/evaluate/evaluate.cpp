@@ -167,10 +167,6 @@ void measure_chart(const Coverage& coverage, const DensityMap& target, const Eva
   report.patch_fit = fit_tone_law(ds, rs, options.fit_floor);
 }
 
-}  // namespace
-
-namespace {
-
 struct Pair {
   double x, r, w;
 };

@@ -2,9 +2,9 @@
 // pre-processed one (line styles) but the ink budget is always the original image's.
 // Optional tone calibration (ours): equal ink fixes the total, but overlaps where lines crowd
 // (dark areas), bridges across small light areas and the pen's width bend the local tone.
-// Each pass measures the blurred coverage against the blurred photo and corrects the
-// stippling density locally by their ratio (a closed loop, like error diffusion at the scale
-// of the point spacing), then renders again.
+// Each pass measures the blurred coverage against the blurred photo, inverts the tone curve
+// and corrects the residual locally in the stippling density (a closed loop at the scale of
+// the point spacing), then renders again; the closest render is returned.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -206,22 +206,38 @@ std::vector<double> upsample(const std::vector<double>& field, const Grid& g, in
   return out;
 }
 
-// Returns the mean absolute error at sigma = 2h, the figure the passes minimise (at h the
-// texture of the lines themselves dominates it).
-double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap& dark) {
-  const Grid g = coarse_grid(dark.width(), dark.height(), spacing(dark, r.count));
-  const DensityMap target = coarse_target(dark, g);
-  const double hs = spacing(target, r.count);
-  const Coverage cov = rasterize_on_grid(r.drawing, g.w, g.h);
-  EvalOptions eo;
-  eo.sigmas = {hs, kLocalSigma * hs};
-  eo.bins = kCurveBins;
-  const ToneReport tone = evaluate_coverage(cov, target, eo);
-  cal.lut = update_lut(cal.lut, tone.per_sigma[0].curve);
+// A render measured against the photo on the coarse grid.
+struct ToneCheck {
+  Grid grid;
+  DensityMap target;     // the photo's darkness, box-averaged onto the grid
+  Coverage coverage;     // the drawing rasterised on the grid
+  double spacing = 0.0;  // h in grid cells
+  ToneReport tone;       // at sigma = h and 2h
+  // MAE at 2h, the figure the passes minimise (at h the lines' own texture dominates it).
+  double mae() const { return tone.per_sigma[1].mae; }
+};
 
-  const std::vector<double> c(cov.ink.begin(), cov.ink.end());
-  const std::vector<double> bc = gaussian_blur(c, g.w, g.h, kLocalSigma * hs);
-  const std::vector<double> bt = gaussian_blur(target.values(), g.w, g.h, kLocalSigma * hs);
+ToneCheck check_tone(const RenderResult& r, const DensityMap& dark) {
+  ToneCheck c;
+  c.grid = coarse_grid(dark.width(), dark.height(), spacing(dark, r.count));
+  c.target = coarse_target(dark, c.grid);
+  c.spacing = spacing(c.target, r.count);
+  c.coverage = rasterize_on_grid(r.drawing, c.grid.w, c.grid.h);
+  EvalOptions eo;
+  eo.sigmas = {c.spacing, kLocalSigma * c.spacing};
+  eo.bins = kCurveBins;
+  c.tone = evaluate_coverage(c.coverage, c.target, eo);
+  return c;
+}
+
+// Folds one measurement into the corrections: the tone curve, then the local residual.
+void update_calibration(Calibration& cal, const ToneCheck& c, const DensityMap& dark, bool dots) {
+  cal.lut = update_lut(cal.lut, c.tone.per_sigma[0].curve);
+  const Grid& g = c.grid;
+  const double sigma = kLocalSigma * c.spacing;
+  const std::vector<double> cov(c.coverage.ink.begin(), c.coverage.ink.end());
+  const std::vector<double> bc = gaussian_blur(cov, g.w, g.h, sigma);
+  const std::vector<double> bt = gaussian_blur(c.target.values(), g.w, g.h, sigma);
   std::vector<double> log_q(bc.size()), bin_sum(kCurveBins, 0.0), bin_n(kCurveBins, 0.0);
   std::vector<int> bin(bc.size());
   for (std::size_t i = 0; i < bc.size(); ++i) {
@@ -230,7 +246,7 @@ double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap&
     bin_sum[bin[i]] += log_q[i];
     bin_n[bin[i]] += 1.0;
   }
-  const double p = kDamping * (r.drawing.lines.empty() ? 1.0 : 2.0);
+  const double p = kDamping * (dots ? 1.0 : 2.0);
   std::vector<double> step(bc.size());
   for (std::size_t i = 0; i < bc.size(); ++i) {
     const double residual = log_q[i] - bin_sum[bin[i]] / bin_n[bin[i]];
@@ -239,7 +255,6 @@ double calibrate_pass(Calibration& cal, const RenderResult& r, const DensityMap&
   const std::vector<double> full = upsample(step, g, dark.width(), dark.height());
   if (cal.local.empty()) cal.local.assign(full.size(), 1.0);
   for (std::size_t i = 0; i < full.size(); ++i) cal.local[i] *= full[i];
-  return tone.per_sigma[1].mae;
 }
 
 DensityMap calibrated_density(const DensityMap& dark, const Calibration& cal, bool pre,
@@ -333,14 +348,17 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   RenderResult r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
   if (renders == 1) return r;
   // Keep the best render seen: a pass can overshoot where stipples rearrange.
+  const bool dots = r.drawing.lines.empty();
+  ToneCheck check = check_tone(r, dark);
   RenderResult best = r;
-  double best_mae = calibrate_pass(cal, r, dark);
+  double best_mae = check.mae();
   opts.count = r.count;  // with a pen, the solved count is the next passes' first guess
   for (int k = 2; k <= renders; ++k) {
+    update_calibration(cal, check, dark, dots);
     label_progress(k);
     r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
-    const double mae = calibrate_pass(cal, r, dark);
-    if (mae < best_mae) best = r, best_mae = mae;
+    check = check_tone(r, dark);  // the last render is only measured, not folded in
+    if (check.mae() < best_mae) best = r, best_mae = check.mae();
   }
   return best;
 }
