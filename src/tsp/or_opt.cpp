@@ -323,47 +323,27 @@ bool OrOpt::lk_step(int level, double gain) {
     if (!fwd) std::swap(a, b);
     if (tour_.reverse_cost(a, b) > max_probe_) continue;
     ++tried;
-    {
-      // A leaf (no candidate can pass the gain criterion one level down): close without
-      // flipping.
-      const int nb = c.mm ? c.s : base, ne2 = c.mm ? e : c.s;
-      const double close = c.g - d_(nb, ne2);
-      const bool deeper =
-          level + 1 < kLkMaxDepth && (c.g - nbr_d_[static_cast<std::size_t>(ne2) * k_] > eps_ ||
-                                      c.g - nbr_d_[static_cast<std::size_t>(nb) * k_] > eps_);
-      if (!deeper) {
-        if (close > lk_best_) {
-          // Apply it: the caller keeps the chain up to here.
-          tour_.reverse(a, b);
-          chain_.emplace_back(a, b);
-          add_edge(c.mm ? base : e, c.t);
-          touched_.push_back(c.t);
-          touched_.push_back(c.s);
-          lk_base_ = nb;
-          lk_e_ = ne2;
-          lk_best_ = close;
-          lk_best_flips_ = chain_.size();
-          return true;
-        }
-        continue;
-      }
-    }
+    // After the flip the path runs from ne2 around to nb.
+    const int nb = c.mm ? c.s : base, ne2 = c.mm ? e : c.s;
+    const double close = c.g - d_(nb, ne2);
+    // A leaf (no candidate can pass the gain criterion one level down) is closed at once.
+    const bool deeper =
+        level + 1 < kLkMaxDepth && (c.g - nbr_d[static_cast<std::size_t>(ne2) * k] > eps ||
+                                    c.g - nbr_d[static_cast<std::size_t>(nb) * k] > eps);
+    if (!deeper && !(close > lk_best_)) continue;  // a leaf that does not improve: not flipped
     tour_.reverse(a, b);
     chain_.emplace_back(a, b);
     add_edge(c.mm ? base : e, c.t);
     touched_.push_back(c.t);
     touched_.push_back(c.s);
-    if (c.mm) {
-      lk_base_ = c.s;
-    } else {
-      lk_e_ = c.s;
-    }
-    const double close = c.g - d_(lk_base_, lk_e_);
+    lk_base_ = nb;
+    lk_e_ = ne2;
     if (close > lk_best_) {
       lk_best_ = close;
       lk_best_flips_ = chain_.size();
     }
-    if (level + 1 < kLkMaxDepth) lk_step(level + 1, c.g);
+    if (!deeper) return true;  // the caller keeps the chain up to here
+    lk_step(level + 1, c.g);
     if (lk_best_flips_ > 0) return true;
     tour_.reverse(b, a);
     chain_.pop_back();
