@@ -224,7 +224,7 @@ void OrOpt::clear_added() {
 }
 
 bool OrOpt::lk(int t1) {
-  for (int dir = 0; dir < 2; ++dir) {
+  for (int dir = 0; dir < (lk_both_sides_ ? 2 : 1); ++dir) {
     lk_fwd_ = dir == 0;
     lk_base_ = t1;
     lk_e_ = nx(lk_fwd_, t1);
@@ -277,6 +277,12 @@ bool OrOpt::lk_step(int level, double gain) {
   const int* const nbr = nbr_.data();
   const double* const nbr_d = nbr_d_.data();
   double first_g = 0.0;  // cand[first].g
+  // Beyond the backtracking levels, once a closing gain G* has been found, a candidate must
+  // leave a partial gain above G* (linkern's rule): a descent that cannot beat G* at its next
+  // close is not worth extending.
+  const double floor_g = level >= kLkLevels && lk_best_flips_ > 0
+                             ? lk_best_
+                             : -std::numeric_limits<double>::infinity();
   auto collect = [&](int from, int skip1, int skip2, bool mm) __attribute__((always_inline)) {
     const int* row = nbr + static_cast<std::size_t>(from) * k;
     const double* rd = nbr_d + static_cast<std::size_t>(from) * k;
@@ -288,6 +294,7 @@ bool OrOpt::lk_step(int level, double gain) {
       if (t == skip1 || t == skip2) continue;
       const int s = mm ? nx(fwd, t) : pv(fwd, t);
       const double g = g1 + d_(t, s);
+      if (g <= floor_g) continue;
       cand[m] = Cand{t, s, mm, g};
       cg[m] = g;
       if (first < 0 || g > first_g) {

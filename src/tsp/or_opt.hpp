@@ -71,11 +71,14 @@ class OrOpt {
   double length() const { return length_; }
   // How a city without an improving 3-opt move is searched further: with `lk` the
   // backtracking Lin-Kernighan step (breadth `first` at its first level, `second` at the second,
-  // 1 beyond), else the cheap breadth-1 continuation of the best open 3-opt state.
-  void set_search(bool lk, int first = 5, int second = 3) {
+  // 1 beyond), else the cheap breadth-1 continuation of the best open 3-opt state. With
+  // `both_sides` false the LK step starts only from t2 = next(t1) (the 3-opt search before it
+  // always tries both tour neighbours): about half the cost, a little weaker.
+  void set_search(bool lk, int first = 5, int second = 3, bool both_sides = true) {
     use_lk_ = lk;
     breadth_[0] = first;
     breadth_[1] = second;
+    lk_both_sides_ = both_sides;
   }
   std::vector<int> order() const { return tour_.order(); }
 
@@ -108,7 +111,7 @@ class OrOpt {
   // while the partial gain is positive, up to kMaxDepth exchanges, then keeps the best closed
   // prefix or undoes everything.
   bool deepen(const Move& open);
-  // Lin-Kernighan step from t1 (both tour neighbours as t2) with tentative flips: standard
+  // Lin-Kernighan step from t1 (one or both tour neighbours as t2) with tentative flips: standard
   // moves (the free end moves) and Mak-Morton moves (the fixed end moves), the candidates of a
   // level ordered by their partial gain, breadth_ of them tried at the first levels
   // (backtracking while nothing improved), 1 beyond, up to 50 flips; the first descent that
@@ -140,6 +143,7 @@ class OrOpt {
   std::vector<int> kick_city_;
   bool logging_ = false;
   bool use_lk_ = true;
+  bool lk_both_sides_ = true;
   static constexpr int kLkLevels = 2;
   int breadth_[kLkLevels] = {5, 3};
   std::vector<std::pair<int, int>> log_;

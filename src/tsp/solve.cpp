@@ -3,7 +3,8 @@
 // don't-look bits, then chained local search (Martin, Otto & Felten 1991; Applegate, Cook &
 // Rohe 2003): 2n cheap double-bridge kicks (alternately segment-local and neighbour-local,
 // repaired by 3-opt + a breadth-1 LK continuation), then segment kicks repaired by the full LK
-// step, until the time budget or the kick count runs out; a final pass removes any crossing.
+// step (one-sided for the first 6n), until the time budget or the kick count runs out; a final
+// pass removes any crossing.
 // Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
 #include <algorithm>
 #include <chrono>
@@ -33,6 +34,9 @@ constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a ra
 constexpr int kInitBreadth[2] = {3, 1};
 constexpr int kKickBreadth[2] = {5, 3};
 constexpr int kCheapKicksPerCity = 2;  // cheap kicks before the LK kicks
+// Of the LK kicks, the first 6 per city repair with a one-sided LK step (t2 = next(t1) only):
+// ~1.4x the kicks per second, which wins until the tour stagnates; then both sides.
+constexpr int kOneSidedKicksPerCity = 6;
 // LK-repaired segment kicks: segments of 1..L cities, L = 2e4 / sqrt(n) clamped to 50..400
 // (400 at ~2.5k cities, ~170 at 13.5k; tuned on the TSPLIB set of docs/tsp.md).
 constexpr double kLkSegmentScale = 2e4;
@@ -167,8 +171,10 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
     // Kicks: first kCheapKicksPerCity * n of the old, cheap kind (alternately segment-local and
     // neighbour-local, repaired by 3-opt + the breadth-1 continuation) -- tens of thousands per
     // second, the best use of short budgets -- then segment kicks repaired by the backtracking
-    // LK step, ~20x dearer each but far more effective once the cheap ones stagnate.
+    // LK step, ~20x dearer each but far more effective once the cheap ones stagnate; the first
+    // kOneSidedKicksPerCity * n of those with the cheaper one-sided step.
     const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
+    const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
     const int lk_segment = static_cast<int>(std::clamp(
         kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
     search.set_search(false);
@@ -194,7 +200,11 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
           search.kick(rng, kKickSegment);
         }
       } else {
-        if (kicks == cheap_kicks) search.set_search(true, kKickBreadth[0], kKickBreadth[1]);
+        if (kicks == cheap_kicks) {
+          search.set_search(true, kKickBreadth[0], kKickBreadth[1], false);
+        } else if (kicks == cheap_kicks + one_sided_kicks) {
+          search.set_search(true, kKickBreadth[0], kKickBreadth[1], true);
+        }
         search.kick(rng, lk_segment);
       }
       ++kicks;
