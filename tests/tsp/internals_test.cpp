@@ -136,13 +136,19 @@ TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
     lk.set_search(true, 5, 3);
     lk.push_all();
     lk.run([](std::size_t) {});
+    // The one-sided LK step (t2 = next(t1) only) still follows a 3-opt search of both sides.
+    OrOpt one_sided(d, start, nbr, 10, eps, 1500);
+    one_sided.set_search(true, 5, 3, false);
+    one_sided.push_all();
+    one_sided.run([](std::size_t) {});
     // The tracked length is the length of the tour, after the search and after kicks that
     // are kept or rolled back.
     EXPECT_NEAR(lk.length(), closed_length(d, lk.order()), 1e-6 * lk.length());
-    // Both are local optima: no improving 2-opt move is left that the gain criterion admits
+    EXPECT_NEAR(one_sided.length(), closed_length(d, one_sided.order()), 1e-6 * one_sided.length());
+    // All are local optima: no improving 2-opt move is left that the gain criterion admits
     // (remove (a, succ a) and (c, succ c) for a candidate c of a with d(a, succ a) > d(a, c),
     // succ = next or prev).
-    for (const OrOpt* search : {&cheap, &lk}) {
+    for (const OrOpt* search : {&cheap, &lk, &one_sided}) {
       const std::vector<int> order = search->order();
       const int m = static_cast<int>(order.size());
       std::vector<int> next(order.size()), prev(order.size());
@@ -164,18 +170,20 @@ TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
       }
       EXPECT_EQ(improving, 0);
     }
-    Rng rng(3);
-    int kept = 0;
-    for (int i = 0; i < 300; ++i) {
-      const double before = lk.length();
-      if (lk.kick(rng, 100)) ++kept;
-      EXPECT_LE(lk.length(), before + 1e-9 * before);
+    for (OrOpt* search : {&lk, &one_sided}) {
+      Rng rng(3);
+      int kept = 0;
+      for (int i = 0; i < 300; ++i) {
+        const double before = search->length();
+        if (search->kick(rng, 100)) ++kept;
+        EXPECT_LE(search->length(), before + 1e-9 * before);
+      }
+      EXPECT_GT(kept, 0);
+      EXPECT_NEAR(search->length(), closed_length(d, search->order()), 1e-6 * search->length());
+      std::vector<int> sorted = search->order();
+      std::sort(sorted.begin(), sorted.end());
+      for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
     }
-    EXPECT_GT(kept, 0);
-    EXPECT_NEAR(lk.length(), closed_length(d, lk.order()), 1e-6 * lk.length());
-    std::vector<int> sorted = lk.order();
-    std::sort(sorted.begin(), sorted.end());
-    for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
   }
 }
 

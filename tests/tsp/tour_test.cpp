@@ -183,6 +183,14 @@ TEST(Tour, DeterministicForSeedAndKicks) {
     const auto again = solve_tour(p, fixed_kicks(r.kicks, 4));
     EXPECT_EQ(r.order, again) << limit << " s, " << r.kicks << " kicks";
   }
+  // 400 cities: 800 cheap kicks, 2400 one-sided LK kicks, then two-sided ones.
+  const auto q = random_points(400, 32);
+  EXPECT_EQ(solve_tour(q, fixed_kicks(3300, 2)), solve_tour(q, fixed_kicks(3300, 2)));
+  TourOptions timed;
+  timed.time_limit = 0.8;  // reaches the two-sided phase in a release build
+  timed.seed = 5;
+  const TourResult r = solve_tour_result(q, timed);
+  EXPECT_EQ(r.order, solve_tour(q, fixed_kicks(r.kicks, 5))) << r.kicks << " kicks";
 }
 
 TEST(Tour, ProgressAndCancellation) {
