@@ -277,10 +277,11 @@ bool OrOpt::lk_step(int level, double gain) {
   const int* const nbr = nbr_.data();
   const double* const nbr_d = nbr_d_.data();
   double first_g = 0.0;  // cand[first].g
-  // Beyond the backtracking levels, once a closing gain G* has been found, a candidate must
-  // leave a partial gain above G* (linkern's rule): a descent that cannot beat G* at its next
-  // close is not worth extending.
-  const double floor_g = level >= kLkLevels && lk_best_flips_ > 0
+  // In kick repairs (logging_), beyond the backtracking levels, once a closing gain G* has
+  // been found, a candidate must leave a partial gain above G* (linkern's rule): a descent
+  // that cannot beat G* at its next close is not worth extending. Not in the first local
+  // search, where it led a clustered 10^5-city instance into a worse basin.
+  const double floor_g = logging_ && level >= kLkLevels && lk_best_flips_ > 0
                              ? lk_best_
                              : -std::numeric_limits<double>::infinity();
   auto collect = [&](int from, int skip1, int skip2, bool mm) __attribute__((always_inline)) {

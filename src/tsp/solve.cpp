@@ -200,10 +200,9 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
           search.kick(rng, kKickSegment);
         }
       } else {
-        if (kicks == cheap_kicks) {
-          search.set_search(true, kKickBreadth[0], kKickBreadth[1], false);
-        } else if (kicks == cheap_kicks + one_sided_kicks) {
-          search.set_search(true, kKickBreadth[0], kKickBreadth[1], true);
+        if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) {
+          const bool both_sides = kicks >= cheap_kicks + one_sided_kicks;
+          search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
         }
         search.kick(rng, lk_segment);
       }
