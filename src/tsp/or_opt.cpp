@@ -204,15 +204,20 @@ bool OrOpt::deepen(const Move& open) {
     }
     e = pick4;
   }
-  while (chain_.size() > best_flips) {
+  keep_chain(best_flips, best_close);
+  if (best_flips == 0) return false;
+  for (int c : touched_) push(c);
+  return true;
+}
+
+void OrOpt::keep_chain(std::size_t flips, double gain) {
+  while (chain_.size() > flips) {
     tour_.reverse(chain_.back().second, chain_.back().first);
     chain_.pop_back();
   }
-  if (best_flips == 0) return false;
+  if (flips == 0) return;
   if (logging_) log_.insert(log_.end(), chain_.begin(), chain_.end());
-  length_ -= best_close;
-  for (int c : touched_) push(c);
-  return true;
+  length_ -= gain;
 }
 
 void OrOpt::clear_added() {
@@ -234,12 +239,7 @@ bool OrOpt::lk(int t1) {
     lk_best_ = eps_;
     lk_best_flips_ = 0;
     if (!lk_step(0, d_(t1, lk_e_))) continue;
-    while (chain_.size() > lk_best_flips_) {
-      tour_.reverse(chain_.back().second, chain_.back().first);
-      chain_.pop_back();
-    }
-    if (logging_) log_.insert(log_.end(), chain_.begin(), chain_.end());
-    length_ -= lk_best_;
+    keep_chain(lk_best_flips_, lk_best_);  // lk_best_flips_ > 0 when lk_step succeeds
     const std::size_t keep = 2 + 2 * lk_best_flips_;
     for (std::size_t i = 0; i < keep; ++i) push(touched_[i]);
     clear_added();
@@ -355,9 +355,7 @@ bool OrOpt::lk_step(int level, double gain) {
     if (lk_best_flips_ > 0) return true;
     tour_.reverse(b, a);
     chain_.pop_back();
-    --added_deg_[lk_added_.back().first];
-    --added_deg_[lk_added_.back().second];
-    lk_added_.pop_back();
+    pop_edge();
     touched_.pop_back();
     touched_.pop_back();
     lk_base_ = base;

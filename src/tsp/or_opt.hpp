@@ -111,6 +111,9 @@ class OrOpt {
   // while the partial gain is positive, up to kMaxDepth exchanges, then keeps the best closed
   // prefix or undoes everything.
   bool deepen(const Move& open);
+  // Undoes the flips of chain_ beyond the first `flips`; if any are left, logs them (during a
+  // kick) and takes their closing `gain` off the length.
+  void keep_chain(std::size_t flips, double gain);
   // Lin-Kernighan step from t1 (one or both tour neighbours as t2) with tentative flips: standard
   // moves (the free end moves) and Mak-Morton moves (the fixed end moves), the candidates of a
   // level ordered by their partial gain, breadth_ of them tried at the first levels
@@ -123,6 +126,11 @@ class OrOpt {
     lk_added_.emplace_back(a, b);
     ++added_deg_[a];
     ++added_deg_[b];
+  }
+  void pop_edge() {
+    --added_deg_[lk_added_.back().first];
+    --added_deg_[lk_added_.back().second];
+    lk_added_.pop_back();
   }
   void clear_added();
   // a [b1..b2][c1..c2][d1..d2] e -> a [d1..d2][c1..c2][b1..b2] e, then repair and keep or undo.
