@@ -9,7 +9,7 @@ target_include_directories(scribble_test_support PUBLIC ${PROJECT_SOURCE_DIR}/te
                            ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(scribble_test_support PUBLIC scribble_core GTest::gtest)
 target_compile_definitions(scribble_test_support PRIVATE
-                           SCRIBBLE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                           SCRIBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 scribble_set_flags(scribble_test_support)
 
 file(GLOB stage_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -26,17 +26,14 @@ foreach(dir ${stage_dirs})
   if(stage STREQUAL "cli")
     target_link_libraries(${stage}_tests PRIVATE scribble scribble_test_support GTest::gtest_main)
     target_compile_definitions(${stage}_tests PRIVATE
-                               SCRIBBLE_BINARY="$<TARGET_FILE:scribble_cli>"
-                               SCRIBBLE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                               SCRIBBLE_BINARY="$<TARGET_FILE:scribble_cli>")
     add_dependencies(${stage}_tests scribble_cli)
   else()
     target_link_libraries(${stage}_tests PRIVATE scribble_${stage} scribble_test_support
                           GTest::gtest_main)
-    target_compile_definitions(${stage}_tests PRIVATE
-                               SCRIBBLE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   endif()
-  if(stage STREQUAL "core")  # encodes its own tiny PNG/JPEG test files
-    target_link_libraries(core_tests PRIVATE scribble_test_encode)
+  if(stage STREQUAL "core" OR stage STREQUAL "cli")  # encode their own PNG/JPEG test files
+    target_link_libraries(${stage}_tests PRIVATE scribble_test_encode)
   endif()
   scribble_set_flags(${stage}_tests)
   gtest_discover_tests(${stage}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

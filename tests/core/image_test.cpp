@@ -117,6 +117,19 @@ TEST(ImageTest, PnmAllKinds) {
   EXPECT_NEAR(decode_image(p6, "t").at(0, 0), 0.114, 1e-3);
 }
 
+// Netpbm: a comment may stand between the maxval and the single whitespace before the
+// raster; its newline is that whitespace.
+TEST(ImageTest, PnmCommentAfterMaxval) {
+  Bytes p5 = text("P5 2 1 255# written by a camera\n");
+  p5.insert(p5.end(), {0, 255});
+  const Image img = decode_image(p5, "t");
+  EXPECT_NEAR(img.at(0, 0), 0.0, 1e-6);
+  EXPECT_NEAR(img.at(1, 0), 1.0, 1e-6);
+  Bytes p6 = text("P6 1 1\n# size\n255# maxval\r");
+  p6.insert(p6.end(), {0, 0, 255});
+  EXPECT_NEAR(decode_image(p6, "t").at(0, 0), 0.114, 1e-3);
+}
+
 void expect_error(const Bytes& bytes, const std::string& needle) {
   try {
     decode_image(bytes, "bad.png");
@@ -124,6 +137,19 @@ void expect_error(const Bytes& bytes, const std::string& needle) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "bad.png");
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// libjpeg fills what a truncated file lacks with grey and only warns: that is an error here,
+// as a truncated PNG is.
+TEST(ImageTest, TruncatedJpegIsRefused) {
+  Bytes grey(64 * 64);
+  for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<std::uint8_t>(i * 13);
+  const Bytes whole = encode_jpeg(64, 64, 1, grey);
+  EXPECT_NO_THROW(decode_image(whole, "bad.png"));
+  for (std::size_t keep : {whole.size() / 2, whole.size() - 3}) {
+    expect_error(Bytes(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(keep)),
+                 "corrupt JPEG");
   }
 }
 
@@ -171,14 +197,19 @@ TEST(ImageTest, LoadImageFileErrors) {
   EXPECT_THROW(load_image(dir + "/text.png"), Error);
 }
 
-TEST(ImageTest, SampleAndSharedImagesLoad) {
+TEST(ImageTest, SampleIsTheShippedCamera) {
   const Image sample = sample_image();
   EXPECT_EQ(sample.width, 512);
   EXPECT_EQ(sample.height, 512);
-  const Image camera = load_image(test::shared_path("images/camera.png"));
+  const Image camera = load_image(test::data_path("camera.png"));
   ASSERT_EQ(camera.grey.size(), sample.grey.size());
   EXPECT_EQ(camera.grey, sample.grey);
-  const Image coffee = load_image(test::shared_path("images/coffee.png"));
+}
+
+TEST(ImageTest, SharedColourPhotoLoads) {
+  const std::string coffee_path = test::shared_path("images/coffee.png");
+  SCRIBBLE_SKIP_WITHOUT_SHARED(coffee_path);
+  const Image coffee = load_image(coffee_path);
   EXPECT_EQ(coffee.width, 600);
   EXPECT_EQ(coffee.height, 400);
 }

@@ -22,7 +22,7 @@
 namespace scribble {
 namespace {
 
-DensityMap camera() { return darkness(load_image(test::shared_path("images/camera.png"))); }
+DensityMap camera() { return darkness(load_image(test::data_path("camera.png"))); }
 
 // Box-filtered 1/f downscale.
 DensityMap downscale(const DensityMap& d, int f) {

@@ -1,8 +1,13 @@
 #include "support/synthetic.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 namespace scribble::test {
@@ -72,12 +77,51 @@ int proper_crossings(const std::vector<Point>& p, const std::vector<int>& order)
   return count;
 }
 
+std::string data_path(const std::string& relative) {
+  return std::string(SCRIBBLE_SOURCE_DIR) + "/data/" + relative;
+}
+
 std::string shared_path(const std::string& relative) {
-#ifdef SCRIBBLE_SHARED_DIR
-  return std::string(SCRIBBLE_SHARED_DIR) + "/" + relative;
-#else
-  return "../shared/" + relative;
-#endif
+  const std::string path = std::string(SCRIBBLE_SOURCE_DIR) + "/../shared/" + relative;
+  return ::access(path.c_str(), R_OK) == 0 ? path : std::string();
+}
+
+GridInstance grid_instance(int rows, int cols, int spacing, double degrees) {
+  if ((rows * cols) % 2 != 0 || rows < 2 || cols < 2) {
+    throw std::invalid_argument("grid_instance: rows * cols must be even, both >= 2");
+  }
+  const double a = degrees * std::numbers::pi / 180.0;
+  GridInstance g;
+  std::ostringstream tsp;
+  tsp << "NAME : grid" << rows << "x" << cols << "\nTYPE : TSP\nDIMENSION : " << rows * cols
+      << "\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n";
+  tsp.precision(17);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double x = c * spacing, y = r * spacing;
+      tsp << r * cols + c + 1 << ' ' << x * std::cos(a) - y * std::sin(a) + 1e5 << ' '
+          << x * std::sin(a) + y * std::cos(a) + 1e5 << '\n';
+    }
+  }
+  tsp << "EOF\n";
+  g.tsplib = tsp.str();
+  // Boustrophedon over columns 1.. with column 0 as the way back (rows even), or the same
+  // transposed (cols even).
+  std::vector<int> order;
+  const bool by_rows = rows % 2 == 0;
+  const int outer = by_rows ? rows : cols, inner = by_rows ? cols : rows;
+  auto node = [&](int o, int i) { return by_rows ? o * cols + i : i * cols + o; };
+  for (int o = 0; o < outer; ++o) {
+    for (int k = 1; k < inner; ++k) order.push_back(node(o, o % 2 == 0 ? k : inner - k));
+  }
+  for (int o = outer - 1; o >= 0; --o) order.push_back(node(o, 0));
+  std::ostringstream tour;
+  tour << "NAME : grid.tour\nTYPE : TOUR\nDIMENSION : " << rows * cols << "\nTOUR_SECTION\n";
+  for (int v : order) tour << v + 1 << '\n';
+  tour << "-1\nEOF\n";
+  g.tour = tour.str();
+  g.optimum = static_cast<long>(rows) * cols * spacing;
+  return g;
 }
 
 std::string temp_dir() {

@@ -25,8 +25,23 @@ std::vector<Point> clustered_points(int n, unsigned seed);
 // to both (brute force, O(n^2)).
 int proper_crossings(const std::vector<Point>& points, const std::vector<int>& order);
 
-// Path of a shared resource (../shared relative to the source tree).
+// Path of a file the project ships in data/ (always present, also in a bare clone).
+std::string data_path(const std::string& relative);
+// Path of an optional extra resource in ../shared beside the source tree, or "" when it is
+// absent (a bare clone): tests that use one skip with SCRIBBLE_SKIP_WITHOUT_SHARED.
 std::string shared_path(const std::string& relative);
+#define SCRIBBLE_SKIP_WITHOUT_SHARED(path) \
+  if ((path).empty()) GTEST_SKIP() << "extra check: ../shared is not beside the source tree"
+
+// A TSPLIB EUC_2D instance of a rows x cols square grid of `spacing`, rotated by `degrees`, with
+// its optimum: rows * cols * spacing (every edge is >= spacing; rows * cols must be even, so a
+// tour of grid edges exists). `spacing` an integer >= 10 keeps grid edges exact under nint.
+struct GridInstance {
+  std::string tsplib;  // the .tsp text
+  std::string tour;    // an optimal tour in .tour format
+  long optimum = 0;
+};
+GridInstance grid_instance(int rows, int cols, int spacing, double degrees);
 // A fresh, empty temporary directory (removed at process exit is not guaranteed).
 std::string temp_dir();
 

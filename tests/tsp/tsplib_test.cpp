@@ -59,8 +59,31 @@ TEST(Tsplib, DistanceFunctionsFollowTheSpec) {
   EXPECT_EQ(tsplib_distance(two_points(EdgeWeightType::max_2d, {0, 0}, {1.2, 2.4}), 0, 1), 2);
 }
 
+TEST(Tsplib, OptimalTourOfARotatedGridHasTheKnownLength) {
+  const auto g = test::grid_instance(30, 41, 100, 23.0);
+  const auto p = parse_tsplib(g.tsplib, "grid.tsp");
+  ASSERT_EQ(p.points.size(), 30u * 41u);
+  const auto tour = parse_tsplib_tour(g.tour, "grid.tour", p.points.size());
+  EXPECT_EQ(tour_length(p, tour), g.optimum);
+}
+
+TEST(Tsplib, SolverIsCloseToTheOptimumOfARotatedGrid) {
+  const auto g = test::grid_instance(40, 60, 100, 17.0);
+  const auto p = parse_tsplib(g.tsplib, "grid.tsp");
+  TourOptions o;
+  o.max_kicks = 5000;
+  o.time_limit = 100.0;
+  const TourResult r = solve_tsplib(p, o);
+  const auto len = tour_length(p, r.order);
+  EXPECT_EQ(static_cast<double>(len), r.length);
+  EXPECT_GE(len, g.optimum);
+  EXPECT_LT(static_cast<double>(len), 1.02 * static_cast<double>(g.optimum));
+}
+
 TEST(Tsplib, OptimalTourOfPr2392HasTheKnownLength) {
-  const auto p = read_tsplib(test::shared_path("data/pr2392.tsp"));
+  const std::string tsp = test::shared_path("data/pr2392.tsp");
+  SCRIBBLE_SKIP_WITHOUT_SHARED(tsp);
+  const auto p = read_tsplib(tsp);
   EXPECT_EQ(p.name, "pr2392");
   ASSERT_EQ(p.points.size(), 2392u);
   const auto tour = read_tsplib_tour(test::shared_path("data/pr2392.opt.tour"), p.points.size());
@@ -68,7 +91,9 @@ TEST(Tsplib, OptimalTourOfPr2392HasTheKnownLength) {
 }
 
 TEST(Tsplib, SolverIsCloseToTheOptimumOfPr2392) {
-  const auto p = read_tsplib(test::shared_path("data/pr2392.tsp"));
+  const std::string tsp = test::shared_path("data/pr2392.tsp");
+  SCRIBBLE_SKIP_WITHOUT_SHARED(tsp);
+  const auto p = read_tsplib(tsp);
   TourOptions o;
   o.max_kicks = 5000;
   o.time_limit = 100.0;
@@ -77,6 +102,14 @@ TEST(Tsplib, SolverIsCloseToTheOptimumOfPr2392) {
   EXPECT_EQ(static_cast<double>(len), r.length);
   EXPECT_GE(len, 378032);
   EXPECT_LT(static_cast<double>(len), 1.02 * 378032);
+}
+
+// Coordinates near +-1e308 are numbers, but no 64-bit tour length can hold their distances.
+TEST(Tsplib, CoordinatesWhoseToursWouldOverflowAreRefused) {
+  const std::string far = "NODE_COORD_SECTION\n1 1e308 0\n2 -1e308 1\n3 0 0\n4 1 1\nEOF\n";
+  EXPECT_NE(parse_error(kHeader + far).find("overflow"), std::string::npos);
+  const std::string wide = "NODE_COORD_SECTION\n1 0 0\n2 1e12 0\n3 0 1e12\n4 1 1\nEOF\n";
+  EXPECT_EQ(parse_error(kHeader + wide), "");  // 4 x 2e12 fits
 }
 
 TEST(Tsplib, MalformedInputGivesAClearError) {
