@@ -9,6 +9,8 @@
 
 // jpeglib.h needs size_t and FILE declared before it.
 #include <jpeglib.h>
+// jerror.h after jpeglib.h: the warning codes.
+#include <jerror.h>
 
 #include "core/image_decode.hpp"
 #include "scribble/error.hpp"
@@ -29,7 +31,12 @@ void on_error(j_common_ptr cinfo) {
   std::longjmp(d->jump, 1);
 }
 
-void on_message(j_common_ptr, int) {}  // warnings are not printed: the library never prints
+// Warnings are not printed (the library never prints), but those that mean the data ran out
+// are errors: libjpeg would fill the missing rows with grey and carry on.
+void on_message(j_common_ptr cinfo, int level) {
+  const int code = cinfo->err->msg_code;
+  if (level == -1 && (code == JWRN_JPEG_EOF || code == JWRN_HIT_MARKER)) on_error(cinfo);
+}
 
 bool read_header(Decoder& d, const std::uint8_t* data, std::size_t size) {
   d.cinfo.err = jpeg_std_error(&d.err);

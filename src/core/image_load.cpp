@@ -5,6 +5,7 @@
 #include "core/output_file.hpp"
 #include "scribble/error.hpp"
 #include "scribble/image.hpp"
+#include "scribble/limits.hpp"
 
 namespace scribble {
 namespace detail {
@@ -38,27 +39,48 @@ Image rgba_to_image(const std::uint8_t* rgba, int width, int height) {
 
 }  // namespace detail
 
-Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name,
-                   const LoadOptions& options) {
-  const std::uint8_t* d = bytes.data();
-  const std::size_t n = bytes.size();
+namespace {
+
+enum class Kind { kPng, kJpeg, kPnm };
+
+// By the signature in the first bytes; throws unless it is one we decode.
+Kind kind_of(const std::uint8_t* d, std::size_t n, const std::string& name) {
   if (n == 0) throw Error(name, "empty file");
   static const std::uint8_t kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (n >= 8 && std::equal(kPng, kPng + 8, d)) return detail::decode_png(d, n, name, options);
-  if (n >= 3 && d[0] == 0xff && d[1] == 0xd8 && d[2] == 0xff) {
-    return detail::decode_jpeg(d, n, name, options);
-  }
-  if (n >= 2 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6') {
-    return detail::decode_pnm(d, n, name, options);
-  }
+  if (n >= 8 && std::equal(kPng, kPng + 8, d)) return Kind::kPng;
+  if (n >= 3 && d[0] == 0xff && d[1] == 0xd8 && d[2] == 0xff) return Kind::kJpeg;
+  if (n >= 2 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6') return Kind::kPnm;
   throw Error(name, "not a PNG, JPEG or PNM image");
+}
+
+Image decode_bytes(const std::uint8_t* d, std::size_t n, const std::string& name,
+                   const LoadOptions& options) {
+  switch (kind_of(d, n, name)) {
+    case Kind::kPng:
+      return detail::decode_png(d, n, name, options);
+    case Kind::kJpeg:
+      return detail::decode_jpeg(d, n, name, options);
+    case Kind::kPnm:
+      break;
+  }
+  return detail::decode_pnm(d, n, name, options);
+}
+
+}  // namespace
+
+Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                   const LoadOptions& options) {
+  return decode_bytes(bytes.data(), bytes.size(), name, options);
 }
 
 Image load_image(const std::string& path, const LoadOptions& options) {
   // A compressed image can be far smaller than its pixels; the decoders enforce max_pixels.
-  const std::string data = detail::read_input(path, std::size_t{1} << 30);
-  std::vector<std::uint8_t> bytes(data.begin(), data.end());
-  return decode_image(bytes, path == "-" ? std::string("stdin") : path, options);
+  const std::string name = path == "-" ? std::string("stdin") : path;
+  auto bytes = [](std::string_view s) { return reinterpret_cast<const std::uint8_t*>(s.data()); };
+  const std::string data = detail::read_input(
+      path, limits::kImageFileBytes, detail::Content::kBinary,
+      [&](std::string_view start) { kind_of(bytes(start), start.size(), name); });
+  return decode_bytes(bytes(data), data.size(), name, options);
 }
 
 Image sample_image(const LoadOptions& options) {

@@ -31,9 +31,13 @@ class Reader {
     if (p_ == end_ || (*p_ != '0' && *p_ != '1')) fail("truncated or invalid bitmap data");
     return *p_++ - '0';
   }
-  // After the header: exactly one whitespace byte precedes binary data.
+  // After the header: exactly one whitespace byte precedes binary data. A comment there ends
+  // with its newline, which is that byte (as libnetpbm's pm_getc reads it).
   void single_space() {
-    if (p_ == end_ || !std::strchr(" \t\r\n", *p_)) fail("malformed header");
+    if (p_ != end_ && *p_ == '#') {
+      while (p_ != end_ && *p_ != '\n' && *p_ != '\r') ++p_;
+    }
+    if (p_ == end_ || !std::strchr(" \t\r\n", *p_) || *p_ == '\0') fail("malformed header");
     ++p_;
   }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }

@@ -15,9 +15,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/output_file.hpp"
 #include "evaluate/svg_syntax.hpp"
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
+#include "scribble/limits.hpp"
 
 namespace scribble {
 
@@ -26,7 +28,7 @@ namespace {
 using detail::Affine;
 using detail::SvgSyntaxError;
 
-constexpr std::size_t kMaxBytes = std::size_t{64} << 20;
+constexpr std::size_t kMaxBytes = limits::kSvgFileBytes;
 constexpr std::size_t kMaxDepth = 256;
 constexpr std::size_t kMaxAttributes = 256;
 
@@ -512,19 +514,7 @@ Drawing parse_svg_drawing(std::string_view text, const std::string& name) {
 Drawing read_svg_drawing(const std::string& path) { return read_svg_file(path).drawing; }
 
 SvgFile read_svg_file(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
-  if (!file) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
-    text.append(buffer, got);
-    if (text.size() > kMaxBytes) throw Error(path, "SVG larger than 64 MiB");
-    if (got < sizeof buffer) break;
-  }
-  if (std::ferror(file.get()))
-    throw Error(path, std::string("cannot read: ") + std::strerror(errno));
-  return parse_svg_file(text, path);
+  return parse_svg_file(detail::read_input(path, kMaxBytes, detail::Content::kText), path);
 }
 
 }  // namespace scribble

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/rd.hpp"
 
 namespace scribble {
@@ -33,7 +34,9 @@ Point Division::leaf_point(int leaf) const {
 }
 
 Division divide(const DensityMap& density, int n) {
-  if (n < 1 || n > 50'000'000) throw Error("-n", "rectangle count must be 1..50000000");
+  if (n < 1 || static_cast<std::size_t>(n) > limits::kMaxPoints) {
+    throw Error("-n", "rectangle count must be 1.." + std::to_string(limits::kMaxPoints));
+  }
   if (!(density.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   Division div;
   div.nodes.reserve(2 * static_cast<std::size_t>(n));

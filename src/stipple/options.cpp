@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/stipple.hpp"
 
 namespace scribble {
@@ -30,8 +31,9 @@ std::string_view stipple_method_name(StippleMethod method) {
 }
 
 void StippleOptions::validate() const {
-  if (count < 1 || count > 50'000'000) {
-    throw Error("-n", "point count must be 1..50000000, got " + std::to_string(count));
+  if (count < 1 || static_cast<std::size_t>(count) > limits::kMaxPoints) {
+    throw Error("-n", "point count must be 1.." + std::to_string(limits::kMaxPoints) + ", got " +
+                          std::to_string(count));
   }
   if (max_iterations < 0 || max_iterations > 100000) {
     throw Error("--iterations", "must be 0..100000, got " + std::to_string(max_iterations));
@@ -50,7 +52,10 @@ int count_for_dot_diameter(double ink, double diameter) {
   }
   const double dot_area = std::numbers::pi * diameter * diameter / 4.0;
   const double n = std::round(ink / dot_area);
-  if (n > 50'000'000) throw Error("--dot-diameter", "too small: more than 50000000 dots");
+  if (n > static_cast<double>(limits::kMaxPoints)) {
+    throw Error("--dot-diameter",
+                "too small: more than " + std::to_string(limits::kMaxPoints) + " dots");
+  }
   return std::max(1, static_cast<int>(n));
 }
 

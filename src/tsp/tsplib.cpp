@@ -9,6 +9,7 @@
 
 #include "core/output_file.hpp"
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/tsp.hpp"
 #include "tsp/metric.hpp"
 
@@ -16,8 +17,22 @@ namespace scribble {
 
 namespace {
 
-constexpr std::size_t kMaxFileBytes = std::size_t{1} << 31;
-constexpr std::int64_t kMaxDimension = 50'000'000;
+constexpr std::int64_t kMaxDimension = static_cast<std::int64_t>(limits::kMaxPoints);
+
+// Every distance is at most the L1 span of the coordinates (GEO ones at most half the earth's
+// circumference), so n times that bounds any tour: refuse files whose tours could overflow.
+void check_length_range(const TsplibProblem& p, const std::string& source) {
+  if (p.weight_type == EdgeWeightType::geo || p.points.empty()) return;
+  double x0 = p.points[0].x, x1 = x0, y0 = p.points[0].y, y1 = y0;
+  for (const Point& q : p.points) {
+    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+    y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  }
+  const double bound = ((x1 - x0) + (y1 - y0) + 1.0) * static_cast<double>(p.points.size());
+  if (!(bound < 0x1p62)) {
+    throw Error(source, "coordinates span too far: tour lengths would overflow 64-bit integers");
+  }
+}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -211,11 +226,13 @@ TsplibProblem parse_tsplib(std::string_view text, const std::string& source) {
   if (dimension < 0) throw Error(source, "missing DIMENSION");
   if (!have_type) throw Error(source, "missing EDGE_WEIGHT_TYPE");
   if (!have_coords) throw Error(source, "missing NODE_COORD_SECTION");
+  check_length_range(problem, source);
   return problem;
 }
 
 TsplibProblem read_tsplib(const std::string& path) {
-  TsplibProblem p = parse_tsplib(detail::read_input(path, kMaxFileBytes), path);
+  TsplibProblem p = parse_tsplib(
+      detail::read_input(path, limits::kTsplibFileBytes, detail::Content::kText), path);
   if (p.name.empty()) {
     const std::size_t slash = path.find_last_of('/');
     p.name = path.substr(slash == std::string::npos ? 0 : slash + 1);
@@ -284,7 +301,8 @@ std::vector<int> parse_tsplib_tour(std::string_view text, const std::string& sou
 }
 
 std::vector<int> read_tsplib_tour(const std::string& path, std::size_t dimension) {
-  return parse_tsplib_tour(detail::read_input(path, kMaxFileBytes), path, dimension);
+  return parse_tsplib_tour(
+      detail::read_input(path, limits::kTsplibFileBytes, detail::Content::kText), path, dimension);
 }
 
 std::int64_t tsplib_distance(const TsplibProblem& problem, int i, int j) {
