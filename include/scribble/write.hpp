@@ -14,6 +14,8 @@ enum class Format { kSvg, kEps, kPdf, kPng, kHpgl, kGcode };
 // By extension (.svg .eps .ps .pdf .png .hpgl .plt .gcode .nc, case-insensitive); throws
 // Error(path, ...) otherwise.
 Format format_for_path(const std::string& path);
+// By extension without the dot ("svg", "EPS", "gcode", ...); throws Error(what, ...) otherwise.
+Format format_for_extension(const std::string& extension, const std::string& what);
 
 struct WriteOptions {
   // Physical width of the drawing in millimetres (height follows the aspect ratio);
@@ -33,9 +35,14 @@ struct WriteOptions {
   std::string gcode_pen_down = "G1 Z0 F600";
   double gcode_feed = 1500.0;
   double gcode_travel_feed = 3000.0;
+
+  // Throws Error naming the field's flag unless every value is finite and in range: sizes up
+  // to limits::kMaxPhysicalMm, feeds in (0, limits::kMaxFeed], pen commands one printable line.
+  void validate() const;
 };
 
-// Writes `drawing` as `format` to `path` ("-" = stdout).
+// Writes `drawing` as `format` to `path` ("-" = stdout). Throws Error before writing anything
+// when the options are invalid or the drawing has a non-finite coordinate or size.
 void write_drawing(const Drawing& drawing, const std::string& path, Format format,
                    const WriteOptions& options = {});
 // Same, format from the extension.

@@ -12,9 +12,11 @@
 
 #include "core/output_file.hpp"
 #include "render/cairo_paint.hpp"
+#include "render/encode.hpp"
 #include "render/number_format.hpp"
 #include "scribble/error.hpp"
 #include "scribble/image.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 #include "scribble/raster.hpp"
 
@@ -98,7 +100,12 @@ std::string svg(const Drawing& d, const WriteOptions& o) {
 // HPGL (plotter units of 0.025 mm, y up): PU/PD per stroke, SP<k> per layer.
 std::string hpgl(const Drawing& d, const WriteOptions& o) {
   const double mm = width_mm_of(d, o) / d.width;
-  auto unit = [&](double v) { return std::to_string(std::lround(v * mm * 40.0)); };
+  auto unit = [&](double v) {
+    const double u = std::round(v * mm * 40.0);
+    // HP-GL/2's coordinate range; also keeps the conversion to an integer defined.
+    if (!(std::abs(u) <= 0x1p30)) throw Error("hpgl", "a coordinate is beyond the plotter's range");
+    return std::to_string(static_cast<long>(u));
+  };
   std::string s = "IN;\n";
   const std::vector<Drawing> layers = split_layers(d, o.layer_split_length);
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -133,8 +140,9 @@ std::string gcode(const Drawing& d, const WriteOptions& o) {
     append_number(t, (d.height - p.y) * mm, 3);
     return t;
   };
-  const std::string feed = " F" + std::to_string(std::lround(o.gcode_feed));
-  const std::string travel = " F" + std::to_string(std::lround(o.gcode_travel_feed));
+  std::string feed = " F", travel = " F";
+  append_number(feed, o.gcode_feed, 0);
+  append_number(travel, o.gcode_travel_feed, 0);
   const std::vector<Drawing> layers = split_layers(d, o.layer_split_length);
   for (std::size_t k = 0; k < layers.size(); ++k) {
     if (k > 0) s += "; layer " + std::to_string(k + 1) + ": change pen\nM0\n";
@@ -161,25 +169,27 @@ std::string eps(const Drawing& d, const WriteOptions& o) {
   double scale = 1.0;
   if (raw) {
     for (int k = 0; k < 4; ++k) {
-      s += std::to_string(static_cast<long>(k < 2 ? std::floor(o.bbox[k]) : std::ceil(o.bbox[k])));
+      append_number(s, k < 2 ? std::floor(o.bbox[k]) : std::ceil(o.bbox[k]), 0);
       s += k < 3 ? " " : "\n";
     }
   } else {
     scale = width_mm_of(d, o) * kPointsPerMm / d.width;
-    s += "0 0 " + std::to_string(static_cast<long>(std::ceil(d.width * scale))) + " " +
-         std::to_string(static_cast<long>(std::ceil(d.height * scale))) + "\n";
+    s += "0 0 ";
+    append_number(s, std::ceil(d.width * scale), 0);
+    s += ' ';
+    append_number(s, std::ceil(d.height * scale), 0);
+    s += '\n';
   }
   s += "%%EndComments\n";
   s += "/m {moveto} bind def /l {lineto} bind def\n";
   s += "/e {moveto lineto stroke} bind def\n";
-  if (!raw) {
-    // Drawing units, y down: flip so the picture is upright on the page.
-    s += "0 ";
-    append_number(s, d.height * scale, 4);
-    s += " translate ";
-    append_number(s, scale, 8);
-    s += " dup neg scale\n";
-  }
+  // Drawing units are y down: flip so the picture is upright on the page. With a bounding box
+  // the units stay unscaled and y is mirrored inside the box (y' = y_bottom + y_top - y).
+  s += "0 ";
+  append_number(s, raw ? o.bbox[1] + o.bbox[3] : d.height * scale, 4);
+  s += " translate ";
+  append_number(s, scale, 8);
+  s += " dup neg scale\n";
   s += "1 setlinecap 1 setlinejoin ";
   append_number(s, d.line_width, 6);
   s += " setlinewidth 0 setgray\n";
@@ -224,6 +234,8 @@ std::string pdf(const Drawing& d, const WriteOptions& o) {
         cairo_pdf_surface_create_for_stream(append_to_string, &bytes, d.width * scale,
                                             d.height * scale),
         cairo_surface_destroy);
+    // Same input, same bytes: no creation date (Cairo drops a date it cannot parse).
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
                                                           cairo_destroy);
     cairo_t* c = cr.get();
@@ -252,42 +264,121 @@ void png(const Drawing& d, const std::string& path, const WriteOptions& o) {
   write_grey_png(grey, cov.width, cov.height, path);
 }
 
+bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+// Non-finite values would reach the file as "inf"/"nan", which no format can hold.
+void check_drawing(const Drawing& d, const std::string& path) {
+  if (!(d.width > 0) || !(d.height > 0) || !std::isfinite(d.width) || !std::isfinite(d.height)) {
+    throw Error(path, "drawing has an empty or non-finite frame");
+  }
+  if (!finite_in(d.line_width, 0.0, HUGE_VAL) || !finite_in(d.dot_diameter, 0.0, HUGE_VAL)) {
+    throw Error(path, "line width or dot diameter is not a finite size");
+  }
+  auto finite = [](const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y); };
+  for (const Polyline& l : d.lines) {
+    if (!std::all_of(l.points.begin(), l.points.end(), finite)) {
+      throw Error(path, "drawing has a non-finite coordinate");
+    }
+  }
+  if (!std::all_of(d.dots.begin(), d.dots.end(), finite)) {
+    throw Error(path, "drawing has a non-finite coordinate");
+  }
+}
+
+// One printable line: a pen command must not smuggle more commands into the file.
+bool one_printable_line(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u != 0x7f;
+  });
+}
+
 }  // namespace
 
-Format format_for_path(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  std::string ext;
-  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    ext = path.substr(dot + 1);
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+void WriteOptions::validate() const {
+  const std::string mm_range =
+      " (0.." + std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) + " mm)";
+  if (!finite_in(width_mm, 0.0, limits::kMaxPhysicalMm)) {
+    throw Error("--width", "must be a physical width in mm" + mm_range);
   }
+  if (!finite_in(layer_split_length, 0.0, HUGE_VAL)) {
+    throw Error("--layer-split-length", "must be a length >= 0");
+  }
+  if (!(png_scale > 0.0) || !std::isfinite(png_scale)) {
+    throw Error("png scale", "must be a positive number");
+  }
+  for (double b : bbox) {
+    if (!finite_in(b, -limits::kMaxCoordinate, limits::kMaxCoordinate)) {
+      throw Error("--bbox", "coordinates must be finite and within +-1e9");
+    }
+  }
+  const std::string feed_range =
+      "must be in (0, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
+  if (!(gcode_feed > 0.0) || !(gcode_feed <= limits::kMaxFeed)) {
+    throw Error("--gcode-feed", feed_range);
+  }
+  if (!(gcode_travel_feed > 0.0) || !(gcode_travel_feed <= limits::kMaxFeed)) {
+    throw Error("--gcode-travel-feed", feed_range);
+  }
+  if (!one_printable_line(gcode_pen_up)) {
+    throw Error("--gcode-pen-up", "must be one line of printable text");
+  }
+  if (!one_printable_line(gcode_pen_down)) {
+    throw Error("--gcode-pen-down", "must be one line of printable text");
+  }
+}
+
+Format format_for_extension(const std::string& extension, const std::string& what) {
+  std::string ext = extension;
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == "svg") return Format::kSvg;
   if (ext == "eps" || ext == "ps") return Format::kEps;
   if (ext == "pdf") return Format::kPdf;
   if (ext == "png") return Format::kPng;
   if (ext == "hpgl" || ext == "plt") return Format::kHpgl;
   if (ext == "gcode" || ext == "nc" || ext == "ngc") return Format::kGcode;
-  throw Error(path, "unknown output format (use .svg, .eps, .pdf, .png, .hpgl or .gcode)");
+  throw Error(what, "unknown output format (use .svg, .eps, .pdf, .png, .hpgl or .gcode)");
 }
+
+Format format_for_path(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return format_for_extension(has_ext ? path.substr(dot + 1) : std::string(), path);
+}
+
+namespace detail {
+
+std::string encode_vector(const Drawing& d, Format format, const WriteOptions& o,
+                          const std::string& name) {
+  o.validate();
+  check_drawing(d, name);
+  switch (format) {
+    case Format::kSvg:
+      return svg(d, o);
+    case Format::kEps:
+      return eps(d, o);
+    case Format::kPdf:
+      return pdf(d, o);
+    case Format::kHpgl:
+      return hpgl(d, o);
+    case Format::kGcode:
+      return gcode(d, o);
+    case Format::kPng:
+      break;
+  }
+  throw Error(name, "PNG is not a vector format");
+}
+
+}  // namespace detail
 
 void write_drawing(const Drawing& d, const std::string& path, Format format,
                    const WriteOptions& o) {
-  if (!(d.width > 0) || !(d.height > 0)) throw Error(path, "drawing has an empty frame");
-  switch (format) {
-    case Format::kSvg:
-      return detail::write_output(path, svg(d, o));
-    case Format::kEps:
-      return detail::write_output(path, eps(d, o));
-    case Format::kPdf:
-      return detail::write_output(path, pdf(d, o));
-    case Format::kPng:
-      return png(d, path, o);
-    case Format::kHpgl:
-      return detail::write_output(path, hpgl(d, o));
-    case Format::kGcode:
-      return detail::write_output(path, gcode(d, o));
-  }
+  if (format != Format::kPng)
+    return detail::write_output(path, detail::encode_vector(d, format, o, path));
+  o.validate();
+  check_drawing(d, path);
+  png(d, path, o);
 }
 
 void write_drawing(const Drawing& d, const std::string& path, const WriteOptions& o) {

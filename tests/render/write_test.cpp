@@ -1,0 +1,193 @@
+// Writers: every number written is a valid number, every option out of range is refused before
+// anything is written, the appendix EPS is upright, PDF output is reproducible.
+#include "scribble/write.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/encode.hpp"
+#include "render/number_format.hpp"
+#include "scribble/error.hpp"
+#include "support/synthetic.hpp"
+
+namespace scribble {
+namespace {
+
+constexpr Format kVector[] = {Format::kSvg, Format::kEps, Format::kPdf, Format::kHpgl,
+                              Format::kGcode};
+
+Drawing square(double side) {
+  Drawing d;
+  d.width = side;
+  d.height = side;
+  d.line_width = side / 100.0;
+  d.lines.push_back(
+      {{{0.1 * side, 0.1 * side}, {0.9 * side, 0.2 * side}, {0.5 * side, 0.8 * side}}, true});
+  d.dots = {{0.5 * side, 0.5 * side}};
+  d.dot_diameter = side / 50.0;
+  return d;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Write, NumbersAreValidDecimalsAtAnyMagnitude) {
+  for (double v : {0.0, -0.0, 1e-9, -1.25, 123456.789, 1e15, -3e59, 1e60, 1e300, -1.7e308}) {
+    std::string s;
+    detail::append_number(s, v, 3);
+    SCOPED_TRACE(s);
+    ASSERT_FALSE(s.empty());
+    EXPECT_EQ(s.find_first_not_of("-0123456789."), std::string::npos);
+    EXPECT_NE(s, "-0");
+    const double back = std::strtod(s.c_str(), nullptr);
+    EXPECT_LE(std::abs(back - v), std::max(5e-4, 1e-15 * std::abs(v)));
+  }
+  std::string s;
+  EXPECT_THROW(detail::append_number(s, std::numeric_limits<double>::quiet_NaN(), 2), Error);
+  EXPECT_THROW(detail::append_number(s, HUGE_VAL, 2), Error);
+}
+
+TEST(Write, OptionsOutOfRangeAreRefusedNamingTheFlag) {
+  struct Case {
+    const char* flag;
+    std::function<void(WriteOptions&)> set;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Case> cases = {
+      {"--width", [](WriteOptions& o) { o.width_mm = 1e300; }},
+      {"--width", [nan](WriteOptions& o) { o.width_mm = nan; }},
+      {"--width", [](WriteOptions& o) { o.width_mm = -1.0; }},
+      {"--gcode-feed", [](WriteOptions& o) { o.gcode_feed = -5.0; }},
+      {"--gcode-feed", [](WriteOptions& o) { o.gcode_feed = 0.0; }},
+      {"--gcode-feed", [nan](WriteOptions& o) { o.gcode_feed = nan; }},
+      {"--gcode-travel-feed", [](WriteOptions& o) { o.gcode_travel_feed = HUGE_VAL; }},
+      {"--gcode-pen-up", [](WriteOptions& o) { o.gcode_pen_up = "G0 Z2\nM30"; }},
+      {"--gcode-pen-down", [](WriteOptions& o) { o.gcode_pen_down = "G1\x1b"; }},
+      {"--layer-split-length", [nan](WriteOptions& o) { o.layer_split_length = nan; }},
+      {"--bbox", [](WriteOptions& o) { o.bbox[2] = 1e300; }},
+  };
+  const std::string dir = test::temp_dir();
+  for (const Case& c : cases) {
+    WriteOptions o;
+    c.set(o);
+    SCOPED_TRACE(c.flag);
+    EXPECT_EQ(error_of([&] { o.validate(); }).rfind(c.flag, 0), 0u);
+    for (Format f : kVector) {
+      EXPECT_NE(error_of([&] { write_drawing(square(100), dir + "/out", f, o); }), "");
+    }
+    EXPECT_NE(access((dir + "/out").c_str(), F_OK), 0) << "a file was written";
+  }
+}
+
+TEST(Write, NonFiniteDrawingsAreRefusedBeforeWriting) {
+  const std::string dir = test::temp_dir();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Drawing> bad(4, square(100));
+  bad[0].lines[0].points[1].x = nan;
+  bad[1].dots[0].y = HUGE_VAL;
+  bad[2].line_width = nan;
+  bad[3].width = HUGE_VAL;
+  for (const Drawing& d : bad) {
+    for (Format f :
+         {Format::kSvg, Format::kEps, Format::kPdf, Format::kPng, Format::kHpgl, Format::kGcode}) {
+      EXPECT_NE(error_of([&] { write_drawing(d, dir + "/out", f); }), "");
+    }
+  }
+  EXPECT_NE(access((dir + "/out").c_str(), F_OK), 0) << "a file was written";
+}
+
+TEST(Write, HpglRefusesCoordinatesBeyondThePlottersRange) {
+  Drawing d = square(1.0);
+  d.lines[0].points[0].x = 1e9;  // 1e9 units x 1e5 mm x 40 plotter units per mm
+  WriteOptions o;
+  o.width_mm = 1e5;
+  EXPECT_NE(error_of([&] { detail::encode_vector(d, Format::kHpgl, o, "x.hpgl"); }).find("range"),
+            std::string::npos);
+}
+
+// Every vector format: text formats are printable ASCII lines, and at the largest page size
+// every number is still an ordinary decimal.
+TEST(Write, LargePagesStillWriteOrdinaryNumbers) {
+  WriteOptions o;
+  o.width_mm = 1e5;
+  for (Format f : {Format::kSvg, Format::kEps, Format::kHpgl, Format::kGcode}) {
+    const std::string s = detail::encode_vector(square(512), f, o, "x");
+    for (char c : s) {
+      ASSERT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << "byte " << int(c);
+    }
+    EXPECT_EQ(s.find("inf"), std::string::npos);
+    EXPECT_EQ(s.find("nan"), std::string::npos);
+  }
+}
+
+// G-code: millimetres, y up, the first vertex of the polyline where it should be.
+TEST(Write, GcodeCoordinatesAreMillimetresWithYUp) {
+  WriteOptions o;
+  o.width_mm = 200.0;  // 100 units -> 2 mm per unit
+  const std::string g = detail::encode_vector(square(100), Format::kGcode, o, "x.gcode");
+  const auto at = g.find("G0 X");
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream line(g.substr(at + 4));
+  double x = 0, y = 0;
+  char ychar = 0;
+  line >> x >> ychar >> y;
+  EXPECT_NEAR(x, 10 * 2.0, 1e-3);
+  EXPECT_EQ(ychar, 'Y');
+  EXPECT_NEAR(y, (100 - 10) * 2.0, 1e-3);
+}
+
+// The paper's appendix EPS (--bbox): drawing units, y down like the point files; the picture
+// must come out upright, so a point near the top of the image lands near the top of the box.
+TEST(Write, AppendixEpsIsUpright) {
+  Drawing d;
+  d.width = 512, d.height = 512;
+  d.line_width = 0.0;
+  d.lines.push_back({{{100, 20}, {400, 30}}, false});  // near the top of the image (y down)
+  WriteOptions o;
+  o.bbox[0] = 0, o.bbox[1] = 0, o.bbox[2] = 512, o.bbox[3] = 512;
+  const std::string eps = detail::encode_vector(d, Format::kEps, o, "x.eps");
+  // "tx ty translate s dup neg scale": device y = ty - s * y.
+  const auto at = eps.find(" translate ");
+  ASSERT_NE(at, std::string::npos);
+  const auto line_start = eps.rfind('\n', at) + 1;
+  std::istringstream header(eps.substr(line_start));
+  double tx = 0, ty = 0, s = 0;
+  std::string word;
+  header >> tx >> ty >> word >> s;
+  ASSERT_EQ(word, "translate");
+  EXPECT_GT(ty - s * 20.0, 400.0);
+  EXPECT_LE(ty - s * 20.0, 512.0);
+}
+
+TEST(Write, PdfIsTheSameBytesEveryTime) {
+  const std::string a = detail::encode_vector(square(300), Format::kPdf, {}, "a.pdf");
+  sleep(1);  // a creation date would now differ
+  const std::string b = detail::encode_vector(square(300), Format::kPdf, {}, "b.pdf");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.find("CreationDate"), std::string::npos);
+}
+
+TEST(Write, FormatsByExtensionAndByName) {
+  EXPECT_EQ(format_for_path("a/b.SVG"), Format::kSvg);
+  EXPECT_EQ(format_for_path("x.nc"), Format::kGcode);
+  EXPECT_EQ(format_for_extension("Eps", "--format"), Format::kEps);
+  EXPECT_EQ(error_of([] { format_for_extension("docx", "--format"); }).rfind("--format: ", 0), 0u);
+  EXPECT_EQ(error_of([] { format_for_path("dir.svg/noext"); }).rfind("dir.svg/noext: ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace scribble
