@@ -14,6 +14,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/pipeline.hpp"
 #include "scribble/rd.hpp"
 
@@ -38,8 +39,9 @@ RdStyle rd_style_of(Style style) {
 }  // namespace
 
 void RenderOptions::validate() const {
-  if (count < 1 || count > 50'000'000) {
-    throw Error("-n", "point count must be 1..50000000, got " + std::to_string(count));
+  if (count < 1 || static_cast<std::size_t>(count) > limits::kMaxPoints) {
+    throw Error("-n", "point count must be 1.." + std::to_string(limits::kMaxPoints) + ", got " +
+                          std::to_string(count));
   }
   if (!(line_width >= 0.0) || !std::isfinite(line_width)) {
     throw Error("--line-width", "must be a positive number of pixels");
@@ -296,6 +298,9 @@ RenderResult render_once(const Image& image, const DensityMap& dark, const Densi
   return result;
 }
 
+// The pen-width solve stops here: beyond, one render takes many minutes.
+constexpr double kMaxPenPoints = 5e6;
+
 // One render at the options' count, or, with a pen width, the count solved for equal ink.
 RenderResult render_for_ink(const Image& image, const DensityMap& dark, const DensityMap& density,
                             const RenderOptions& options) {
@@ -303,12 +308,24 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
   if (!(options.pen_width > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the power law coverage ~ n^alpha
   // (alpha = 1/2 for lines, 1 for dots), then secant steps on log n.
+  if (!(r.ink.measured_ratio > 0.0) && r.ink.nominal_width > 0.0) {
+    throw Error("--pen-width", "too thin for this drawing: it lays down no measurable ink");
+  }
   RenderResult best = r;
   double n_prev = r.count, ratio_prev = r.ink.measured_ratio;
   double alpha = r.drawing.lines.empty() ? 1.0 : 0.5;
   for (int it = 1; it < options.pen_iterations; ++it) {
     if (std::abs(ratio_prev - 1.0) < 0.02 || !(ratio_prev > 0)) break;
-    const double n_next = std::clamp(n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha), 1.0, 5e6);
+    const double n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
+    if (it == 1 && n_want > 2.0 * kMaxPenPoints) {
+      char why[200];
+      std::snprintf(why, sizeof why,
+                    "too thin for this drawing: a %.3g px pen needs about %.2g points, more "
+                    "than the limit of %.0f (use a wider pen or a smaller page)",
+                    options.pen_width, n_want, kMaxPenPoints);
+      throw Error("--pen-width", why);
+    }
+    const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
     if (n == static_cast<int>(n_prev)) break;
     RenderResult next = render_once(image, dark, density, options, n);
@@ -329,6 +346,9 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   options.validate();
   const DensityMap dark = darkness(image);
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
+  if (options.pen_width > std::max(image.width, image.height) / 4.0) {
+    throw Error("--pen-width", "is wider than a quarter of the drawing");
+  }
   const bool pre = options.preprocess.value_or(is_line_style(options.style));
   const int renders = options.calibrate + 1;
   RenderOptions opts = options;
