@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "scribble/image.hpp"
 #include "scribble/progress.hpp"
@@ -49,6 +50,20 @@ void summary(const GlobalOptions& global, const std::string& line);
 
 // A progress bar on stderr when it is a terminal and not quiet; also the SIGINT check.
 ProgressCallback progress_bar(const GlobalOptions& global);
+
+// `text` as one line of printable text: control characters, C1 controls and bytes that are
+// not UTF-8 are shown as \xNN escapes, so untrusted names and contents cannot drive the
+// terminal or break the one-line message.
+std::string printable(std::string_view text);
+
+// CLI11 validator: a positive integer (returns the error text, "" when valid).
+std::string positive_integer(const std::string& text);
+
+// --seed on `cmd`: an integer 0..2^64-1, anything else is an Error naming --seed.
+void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
+
+// Flushes standard output; throws Error("stdout", ...) when what was printed did not arrive.
+void finish_stdout();
 
 // Seconds since `start`.
 double seconds_since(std::chrono::steady_clock::time_point start);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli.hpp"
@@ -57,7 +59,78 @@ void check_memory(const GlobalOptions& global, int width, int height, double poi
 }
 
 void summary(const GlobalOptions& global, const std::string& line) {
-  if (!global.quiet) std::cerr << "scribble: " << line << '\n';
+  if (!global.quiet) std::cerr << "scribble: " << printable(line) << '\n';
+}
+
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  auto escape = [&out](unsigned char c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02x", c);
+    out += buf;
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7f) {
+        escape(c);
+      } else {
+        out += static_cast<char>(c);
+      }
+      ++i;
+      continue;
+    }
+    // A well-formed UTF-8 sequence (no overlongs, surrogates or C1 controls) is kept whole.
+    const std::size_t len = c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
+    bool ok = len > 0 && c <= 0xf4 && i + len <= text.size();
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    }
+    if (ok) {
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xc2 && c1 < 0xa0) && !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0) &&
+           !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
+    }
+    if (!ok) {
+      escape(c);
+      ++i;
+      continue;
+    }
+    out.append(text.substr(i, len));
+    i += len;
+  }
+  return out;
+}
+
+std::string positive_integer(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 19 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoull(text) == 0) return "must be a positive integer, got '" + text + "'";
+  return "";
+}
+
+void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help) {
+  cmd.add_option_function<std::string>(
+      "--seed",
+      [&seed](const std::string& text) {
+        errno = 0;
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+            errno == ERANGE || *end != '\0') {
+          throw Error("--seed", "must be an integer 0..18446744073709551615, got '" + text + "'");
+        }
+        seed = v;
+      },
+      help);
+}
+
+void finish_stdout() {
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0) {
+    throw Error("stdout", "cannot write the report (standard output closed or full)");
+  }
 }
 
 ProgressCallback progress_bar(const GlobalOptions& global) {

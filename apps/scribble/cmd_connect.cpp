@@ -36,11 +36,13 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       ->required();
   cmd->add_option("--style", args->style, "Line style: " + style_list() + " (default delaunay)");
   cmd->add_option("--bbox", args->bbox, "XL YB XR YT: frame and EPS %%BoundingBox")->expected(4);
-  cmd->add_option("--format", args->format, "Format for -o -: eps (default with -), svg");
+  cmd->add_option("--format", args->format,
+                  "Output format instead of the extension's: svg, eps (default with -o -), pdf, "
+                  "png, hpgl, gcode");
   cmd->add_option("--line-width", args->line_width, "Line width in point-file units");
   cmd->add_option("--kicks", args->kicks, "TSP: improvement kicks (default 2 per point)");
   cmd->add_option("--time", args->time, "TSP: cap on the tour's seconds (default 30)");
-  cmd->add_option("--seed", args->seed, "Random seed (default 1)");
+  add_seed_option(*cmd, args->seed, "Random seed (default 1)");
   cmd->add_option("--width", args->width_mm, "Physical width in mm (default 0.25 mm per unit)");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
@@ -52,32 +54,41 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     co.tour.validate();
     co.progress = progress_bar(global);
     co.tour.progress = co.progress;
-    Format format = Format::kEps;
-    if (args->output == "-") {
-      if (!args->format.empty()) format = format_for_path("x." + args->format);
-    } else {
-      format = format_for_path(args->output);
-    }
+    const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
+                          : args->output == "-" ? Format::kEps
+                                                : format_for_path(args->output);
+    WriteOptions wo;
+    wo.width_mm = args->width_mm;
+    if (!args->bbox.empty()) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
+    wo.validate();  // before any work
     PointSet set = read_points_file(args->input);
     if (set.points.empty()) throw Error(args->input == "-" ? "stdin" : args->input, "no points");
+    const std::string source = args->input == "-" ? "stdin" : args->input;
     double x0 = 0.0, y0 = 0.0, w = set.width, h = set.height;
+    bool from_extent = false;  // no frame given: the points' extent, moved to the origin
     if (!args->bbox.empty()) {
       x0 = args->bbox[0], y0 = args->bbox[1];
       w = args->bbox[2] - args->bbox[0], h = args->bbox[3] - args->bbox[1];
       if (!(w > 0) || !(h > 0)) throw Error("--bbox", "needs XL < XR and YB < YT");
     } else if (!(w > 0) || !(h > 0)) {
+      from_extent = true;
+      double x1 = 0.0, y1 = 0.0;
       for (const Point& p : set.points) {
-        w = std::max(w, std::ceil(p.x));
-        h = std::max(h, std::ceil(p.y));
+        x0 = std::min(x0, std::floor(p.x)), y0 = std::min(y0, std::floor(p.y));
+        x1 = std::max(x1, std::ceil(p.x)), y1 = std::max(y1, std::ceil(p.y));
       }
-      w = std::max(w, 1.0), h = std::max(h, 1.0);
+      w = std::max(x1 - x0, 1.0), h = std::max(y1 - y0, 1.0);
     }
-    // Points outside the frame are dropped (counted in the summary).
+    // Points outside a given frame are dropped (counted in the summary).
     std::vector<Point> inside;
     inside.reserve(set.points.size());
     for (const Point& p : set.points) {
       const Point q{p.x - x0, p.y - y0};
       if (q.x >= 0 && q.y >= 0 && q.x <= w && q.y <= h) inside.push_back(q);
+    }
+    if (inside.empty()) {
+      throw Error(source, "none of the " + std::to_string(set.points.size()) +
+                              " points is inside the frame");
     }
     Drawing d = connect(inside, w, h, co);
     InkReport ink;
@@ -91,23 +102,30 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       d.line_width = 0.0;
       d.dot_diameter = 1.0;
     }
-    // Back to the caller's coordinates.
+    // Back to the caller's coordinates (a frame from the extent stays at the origin).
+    const Point moved{from_extent ? -x0 : 0.0, from_extent ? -y0 : 0.0};
+    if (from_extent) x0 = 0.0, y0 = 0.0;
     auto shift = [&](Point& p) { p.x += x0, p.y += y0; };
     for (Polyline& l : d.lines) std::for_each(l.points.begin(), l.points.end(), shift);
     std::for_each(d.dots.begin(), d.dots.end(), shift);
-    WriteOptions wo;
-    wo.width_mm = args->width_mm;
-    if (!args->bbox.empty()) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
     if (x0 != 0.0 || y0 != 0.0) {
       if (format != Format::kEps) throw Error("--bbox", "with an offset origin needs EPS output");
       d.width = x0 + w, d.height = y0 + h;
     }
     write_drawing(d, args->output, format, wo);
-    char line[256];
+    char line[384];
     std::snprintf(line, sizeof line, "%s: %zu points (%zu outside the frame), %zu segments",
                   std::string(style_name(co.style)).c_str(), inside.size(),
                   set.points.size() - inside.size(), segment_count(d));
-    summary(global, line);
+    std::string text = line;
+    if (moved.x != 0.0 || moved.y != 0.0) {
+      std::snprintf(line, sizeof line,
+                    "; no frame given and points at negative coordinates: the frame is their "
+                    "extent, moved by (%g, %g)",
+                    moved.x, moved.y);
+      text += line;
+    }
+    summary(global, text);
   };
 }
 

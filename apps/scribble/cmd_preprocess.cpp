@@ -51,6 +51,7 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();
     const Image image = load_input(args->input, global);
+    check_memory(global, image.width, image.height, 0.0);
     const DensityMap pre = preprocess(darkness(image), args->tone);
     write_grey_png(quantize_grey8(pre, !args->no_dither), image.width, image.height, args->output);
     summary(global, "wrote " + args->output + " (" + std::to_string(image.width) + "x" +

@@ -10,6 +10,23 @@
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
+namespace {
+
+// A render can succeed and still not be what was asked for: say so.
+void warn_if_degenerate(const GlobalOptions& global, const RenderResult& r, bool fixed_width) {
+  const double ratio = r.ink.measured_ratio;
+  const bool off = fixed_width ? !(ratio > 0.01) : !(ratio > 0.8 && ratio < 1.25);
+  if (!off) return;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "warning: the drawing carries %.1f %% of the image's ink with %d points%s",
+                100.0 * ratio, r.count,
+                ratio < 1.0 ? " (too few points, or a pen too thin, for this image and style)"
+                            : " (a pen too wide, or too many points, for this image and style)");
+  summary(global, line);
+}
+
+}  // namespace
 
 Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand("render", "Photograph to line art: the whole pipeline");
@@ -25,7 +42,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble render photo.jpg -o a4.svg --page a4 --pen-width 0.3   # n solved for the pen\n"
       "  scribble render photo.jpg -o plot.gcode --page a3 --landscape --style rd-loop");
   struct Args {
-    std::string input, output, style = "tsp", method = "cccvt", contrast;
+    std::string input, output, format, style = "tsp", method = "cccvt", contrast;
     RenderOptions render;
     bool preprocess = false, no_preprocess = false, no_compensate = false, evaluate = false;
     PlotArgs plot;
@@ -34,6 +51,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
   cmd->add_option("-o,--output", args->output, "Output file (.svg .eps .pdf .png) or - (SVG)")
       ->required();
+  cmd->add_option("--format", args->format,
+                  "Output format instead of the extension's: svg, eps, pdf, png, hpgl, gcode "
+                  "(for -o -, a device or a FIFO)");
   cmd->add_option("--style", args->style, "Line style: " + style_list() + " (default tsp)");
   cmd->add_option("-n,--points", args->render.count, "Number of stipple points (default 5000)");
   cmd->add_flag("--preprocess", args->preprocess, "Apply the paper's pre-processing");
@@ -42,7 +62,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--method", args->method, "Stippling method: cccvt (default), wcvt, sample");
   cmd->add_option("--iterations", args->render.stipple.max_iterations,
                   "Stippling iterations limit (default 50)");
-  cmd->add_option("--seed", args->render.stipple.seed, "Random seed (default 1)");
+  add_seed_option(*cmd, args->render.stipple.seed, "Random seed (default 1)");
   cmd->add_option("--kicks", args->render.tour.max_kicks,
                   "TSP: improvement kicks (default 2 per point; the tour then depends only on "
                   "the input and seed)");
@@ -75,11 +95,12 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     ro.tour.seed = ro.stipple.seed;
     ro.compensate = !args->no_compensate;
     ro.progress = progress_bar(global);
-    const Format format =
-        args->output == "-" ? Format::kSvg : format_for_path(args->output);  // fail early
+    const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
+                          : args->output == "-" ? Format::kSvg
+                                                : format_for_path(args->output);  // fail early
     ro.validate();
+    validated_write_options(args->plot);
     const Image image = load_input(args->input, global);
-    if (args->plot.pen_width_mm < 0) throw Error("--pen-width", "must be positive");
     const double mm = mm_per_unit(args->plot, image.width, image.height);
     if (args->plot.pen_width_mm > 0) ro.pen_width = args->plot.pen_width_mm / mm;
     check_memory(global, image.width, image.height, ro.count);
@@ -98,6 +119,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
                   seconds_since(start), args->output.c_str());
     summary(global, line);
     summary(global, plot_line);
+    warn_if_degenerate(global, r, ro.line_width > 0);
     if (args->evaluate) {
       EvalOptions eo;
       eo.point_count = r.count;

@@ -59,7 +59,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option(
       "--iterations", args->iterations,
       "Lloyd iterations (default " + std::to_string(StippleOptions{}.max_iterations) + ")");
-  cmd->add_option("--seed", args->seed, "Random seed (default 1)");
+  add_seed_option(*cmd, args->seed, "Random seed (default 1)");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     const auto start = std::chrono::steady_clock::now();

@@ -52,7 +52,7 @@ Runner add_tsp_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("FILE", args->input, "TSPLIB .tsp file")->required();
   cmd->add_option("--time", args->tour.time_limit,
                   "Time budget in seconds for the whole solve (default 1)");
-  cmd->add_option("--seed", args->tour.seed, "Random seed of the kicks (default 1)");
+  add_seed_option(*cmd, args->tour.seed, "Random seed of the kicks (default 1)");
   cmd->add_option("--kicks", args->tour.max_kicks,
                   "Stop after this many kicks (default -1: only the time budget)");
   cmd->add_option("-o,--output", args->output,

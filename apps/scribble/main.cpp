@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   GlobalOptions global;
   app.add_flag("-q,--quiet", global.quiet, "No summary or progress on stderr")->configurable();
   app.add_option("--max-pixels", global.max_pixels, "Refuse input images with more pixels")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer);
   app.add_option("--max-memory", global.max_memory,
                  "Refuse jobs whose memory estimate exceeds this (default 16G; K, M, G suffixes)");
   app.footer(
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   // Global flags are accepted after the subcommand too.
   for (auto* sub : app.get_subcommands({})) sub->fallthrough();
 
+  guard_standard_streams();
   install_signal_handlers();
   try {
     try {
@@ -46,18 +47,18 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
       return app.exit(e);
     } catch (const CLI::ParseError& e) {
-      std::string msg = e.what();
-      std::cerr << "scribble: usage: " << msg << " (see --help)\n";
+      std::cerr << "scribble: usage: " << printable(e.what()) << " (see --help)\n";
       return 2;
     }
     for (auto& run : runners) run();
+    finish_stdout();
     return 0;
   } catch (const scribble::Error& e) {
-    std::cerr << "scribble: " << e.what() << '\n';
+    std::cerr << "scribble: " << printable(e.what()) << '\n';
   } catch (const std::bad_alloc&) {
     std::cerr << "scribble: memory: out of memory (try a smaller image or fewer points)\n";
   } catch (const std::exception& e) {
-    std::cerr << "scribble: internal error: " << e.what() << '\n';
+    std::cerr << "scribble: internal error: " << printable(e.what()) << '\n';
   }
   scribble::detail::remove_pending_output();
   return 2;

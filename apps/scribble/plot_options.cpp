@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble::cli {
@@ -43,18 +44,38 @@ double mm_per_unit(const PlotArgs& a, double width, double height) {
     frame.width = width, frame.height = height;
     return page_scale(frame, parse_page(a.page, a.landscape, a.margin_mm));
   }
-  if (a.width_mm < 0 || !std::isfinite(a.width_mm)) throw Error("--width", "must be positive");
   return a.width_mm > 0 ? a.width_mm / width : 0.25;
+}
+
+WriteOptions validated_write_options(const PlotArgs& a) {
+  for (double v : {a.speed, a.travel_speed}) {
+    if (!(v > 0) || !std::isfinite(v)) throw Error("--speed", "speeds must be positive");
+  }
+  if (!(a.pen_lift >= 0) || !std::isfinite(a.pen_lift)) {
+    throw Error("--pen-lift", "must be a time in seconds >= 0");
+  }
+  if (!(a.pen_width_mm >= 0) || !(a.pen_width_mm <= limits::kMaxPhysicalMm)) {
+    throw Error("--pen-width", "must be a positive width in mm");
+  }
+  if (!a.page.empty()) parse_page(a.page, a.landscape, a.margin_mm);  // throws when invalid
+  WriteOptions wo;
+  wo.width_mm = a.width_mm;
+  wo.layer_split_length = a.layer_split_mm;
+  wo.gcode_pen_up = a.pen_up;
+  wo.gcode_pen_down = a.pen_down;
+  wo.gcode_feed = a.feed;
+  wo.gcode_travel_feed = a.travel_feed;
+  wo.validate();
+  return wo;
 }
 
 std::string finish_and_write(Drawing d, const PlotArgs& a, const std::string& path, Format format,
                              WriteOptions wo) {
-  for (double v : {a.speed, a.travel_speed}) {
-    if (!(v > 0) || !std::isfinite(v)) throw Error("--speed", "speeds must be positive");
-  }
-  if (!(a.pen_lift >= 0) || !(a.layer_split_mm >= 0)) {
-    throw Error("--pen-lift", "times and lengths must not be negative");
-  }
+  const WriteOptions checked = validated_write_options(a);
+  wo.gcode_pen_up = checked.gcode_pen_up;
+  wo.gcode_pen_down = checked.gcode_pen_down;
+  wo.gcode_feed = checked.gcode_feed;
+  wo.gcode_travel_feed = checked.gcode_travel_feed;
   const double mm = mm_per_unit(a, d.width, d.height);
   const PlotStats before = plot_stats(d);
   if (!a.no_optimize) d = optimize_strokes(d);
@@ -67,10 +88,6 @@ std::string finish_and_write(Drawing d, const PlotArgs& a, const std::string& pa
     wo.width_mm = mm * d.width;
     wo.layer_split_length = a.layer_split_mm / mm;
   }
-  wo.gcode_pen_up = a.pen_up;
-  wo.gcode_pen_down = a.pen_down;
-  wo.gcode_feed = a.feed;
-  wo.gcode_travel_feed = a.travel_feed;
   write_drawing(d, path, format, wo);
   const double seconds = after.drawn_length * mm / a.speed +
                          after.travel_length * mm / a.travel_speed +

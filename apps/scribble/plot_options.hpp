@@ -28,6 +28,10 @@ void add_plot_options(CLI::App& cmd, PlotArgs& args);
 // Millimetres per drawing unit for a W x H frame (page fit, --width, or 0.25 mm).
 double mm_per_unit(const PlotArgs& args, double width, double height);
 
+// Checks every page, pen and plotter option (before any work is done) and returns the write
+// options they give. Throws Error naming the flag.
+WriteOptions validated_write_options(const PlotArgs& args);
+
 // Optimises strokes (unless --no-optimize), places the drawing on the page, writes it, and
 // returns a one-line report of pen lifts, drawn and travel length (mm) and plot time.
 std::string finish_and_write(Drawing drawing, const PlotArgs& args, const std::string& path,

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "cli/run.hpp"
+#include "scribble/evaluate.hpp"
 #include "scribble/image.hpp"
 #include "support/synthetic.hpp"
 
@@ -19,25 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using scribble::test::Result;
 
-// Runs the scribble binary with `args` (shell syntax), capturing stdout and stderr.
 Result scribble(const std::string& args, const std::string& dir) {
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const std::string cmd = std::string(SCRIBBLE_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream o(out), e(err);
-  std::stringstream so, se;
-  so << o.rdbuf();
-  se << e.rdbuf();
-  r.out = so.str();
-  r.err = se.str();
-  return r;
+  return scribble::test::run_scribble(args, dir);
 }
 
 class CliTest : public ::testing::Test {
@@ -74,13 +61,12 @@ TEST_F(CliTest, VersionAndHelp) {
 
 TEST_F(CliTest, PreprocessMatchesFloatFormulaPerBlock) {
   const std::string out = path("pre.png");
-  Result r = scribble("preprocess " + scribble::test::shared_path("images/camera.png") + " -o " +
-                          out + " --contrast 8",
-                      dir_);
+  Result r = scribble(
+      "preprocess " + scribble::test::data_path("camera.png") + " -o " + out + " --contrast 8",
+      dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const scribble::Image pre = scribble::load_image(out);
-  const scribble::Image cam =
-      scribble::load_image(scribble::test::shared_path("images/camera.png"));
+  const scribble::Image cam = scribble::load_image(scribble::test::data_path("camera.png"));
   ASSERT_EQ(pre.width, cam.width);
   double worst = 0.0;
   for (int by = 0; by < cam.height; by += 16) {
@@ -141,12 +127,7 @@ TEST_F(CliTest, RenderEveryStyleWritesSvg) {
   }
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return scribble::test::slurp_file(path); }
 
 TEST_F(CliTest, SameSeedGivesByteIdenticalOutput) {
   for (const std::string style : {"tsp", "voronoi", "rd-loop", "stipples"}) {
@@ -189,18 +170,32 @@ TEST_F(CliTest, ConnectLikeTheAppendixProgram) {
   expect_no_leftovers({"pts.txt", "bad.txt"});
 }
 
+// Without a frame in the file or --bbox, the frame is the points' extent: points at negative
+// coordinates are kept (moved with the frame), not dropped.
+TEST_F(CliTest, ConnectKeepsPointsAtNegativeCoordinates) {
+  std::ofstream(path("neg.txt")) << "1 1\n-3 2\n-5 -4\n10 3\n";
+  Result r = scribble("connect " + path("neg.txt") + " --style mst -o " + path("neg.svg"), dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4 points (0 outside the frame), 3 segments"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("moved by (5, 4)"), std::string::npos) << r.err;
+  const scribble::Drawing d = scribble::read_svg_drawing(path("neg.svg"));
+  EXPECT_EQ(d.width, 15.0);
+  EXPECT_EQ(d.height, 7.0);
+}
+
 TEST_F(CliTest, TspSolvesTsplibAndWritesATour) {
-  Result r = scribble("tsp " + scribble::test::shared_path("data/pr1002.tsp") +
-                          " --kicks 2000 --time 30 -o " + path("pr1002.tour"),
-                      dir_);
+  const auto grid = scribble::test::grid_instance(25, 40, 100, 31.0);
+  std::ofstream(path("grid.tsp")) << grid.tsplib;
+  Result r =
+      scribble("tsp " + path("grid.tsp") + " --kicks 2000 --time 30 -o " + path("grid.tour"), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string line = r.out + r.err;
   const auto at = line.find("length ");
   ASSERT_NE(at, std::string::npos) << line;
   const long length = std::stol(line.substr(at + 7));
-  EXPECT_GE(length, 259045);              // the optimum
-  EXPECT_LE(length, 259045 * 103 / 100);  // within 3 %
-  const std::string tour = slurp(path("pr1002.tour"));
+  EXPECT_GE(length, grid.optimum);
+  EXPECT_LE(length, grid.optimum * 103 / 100);  // within 3 %
+  const std::string tour = slurp(path("grid.tour"));
   EXPECT_NE(tour.find("TOUR_SECTION"), std::string::npos);
   EXPECT_NE(tour.find("-1"), std::string::npos);
   std::ofstream(path("bad.tsp")) << "NAME: b\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\n"

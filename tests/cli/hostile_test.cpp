@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/encode.hpp"
 #include "support/synthetic.hpp"
 
 namespace {
@@ -67,6 +68,17 @@ class HostileTest : public ::testing::Test {
         "NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 x 1\n");
     write_file(dir_ + "/bad.svg",
                "<svg viewBox=\"0 0 10 10\"><path d=\"M 1 1 L 2\" stroke-width=\"1\"/></svg>");
+    write_file(dir_ + "/pts_negative.txt", "1 1\n-3 2\n-5 -4\n10 3\n");
+    write_file(dir_ + "/comment.pgm", std::string("P5 2 2 255#comment\n\x00\x40\x80\xff", 23));
+    write_file(dir_ + "/overflow.tsp",
+               "NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n"
+               "1 1e308 0\n2 -1e308 1\n3 0 1e308\nEOF\n");
+    scribble::test::Bytes grey(64 * 64);
+    for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<std::uint8_t>(i * 7);
+    const scribble::test::Bytes jpeg = scribble::test::encode_jpeg(64, 64, 1, grey);
+    write_file(dir_ + "/whole.jpg", std::string(jpeg.begin(), jpeg.end()));
+    write_file(dir_ + "/truncated.jpg", std::string(jpeg.begin(), jpeg.begin() + jpeg.size() / 2));
+    write_file(dir_ + "/ctl\x1b[2Jname\x07.png", "junk");
     fs::create_directory(dir_ + "/adir");
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -115,7 +127,40 @@ const Case kCases[] = {
     {"malformed SVG", "evaluate {d}/one.pgm {d}/bad.svg", "bad.svg"},
     {"missing rendering", "evaluate {d}/one.pgm {d}/nope.svg", "nope.svg"},
     {"unknown chart", "chart --kind zebra -o {d}/out.png", "--kind"},
+    // Numbers no output format can hold, and options out of range (issue 14, classes 1, 6).
+    {"astronomic width", "render -n 50 --width 1e300 -o {d}/out.svg", "--width"},
+    {"NaN width", "render -n 50 --width nan -o {d}/out.svg", "--width"},
+    {"NaN pen", "render -n 50 --pen-width nan -o {d}/out.svg", "--pen-width"},
+    {"astronomic pen", "render --pen-width 1e9 -o {d}/out.svg", "--pen-width"},
+    {"pen wider than the drawing", "render --width 100 --pen-width 50 -o {d}/out.svg",
+     "--pen-width"},
+    {"pen too thin to draw", "render --page a4 --pen-width 1e-9 -o {d}/out.svg", "--pen-width"},
+    {"negative seed", "render -n 50 --seed -1 -o {d}/out.svg", "--seed"},
+    {"seed 2^64", "render -n 50 --seed 18446744073709551616 -o {d}/out.svg", "--seed"},
+    {"seed not a number", "stipple -n 50 --seed 1e3 -o {d}/out.txt", "--seed"},
+    {"negative feed", "render -n 50 --gcode-feed -5 -o {d}/out.gcode", "--gcode-feed"},
+    {"zero travel feed", "render -n 50 --gcode-travel-feed 0 -o {d}/out.gcode", "--gcode-travel"},
+    {"NaN pen lift", "render -n 50 --pen-lift nan -o {d}/out.svg", "--pen-lift"},
+    {"zero max pixels", "--max-pixels 0 render -o {d}/out.svg", "positive integer"},
+    {"memory budget in preprocess", "--max-memory 1M preprocess -o {d}/out.png", "--max-memory"},
+    {"memory budget in evaluate", "--max-memory 1M evaluate {d}/tiny.pgm {d}/bad.svg",
+     "--max-memory"},
+    {"unknown --format", "connect {d}/pts_line.txt --format docx -o -", "--format: unknown"},
+    {"render --format", "render -n 50 --format docx -o {d}/out.svg", "--format: unknown"},
+    // Results that would be silently wrong (class 7).
+    {"TSPLIB overflow", "tsp {d}/overflow.tsp -o {d}/out.tour", "overflow"},
+    {"truncated JPEG", "preprocess {d}/truncated.jpg -o {d}/out.png", "Premature end"},
+    {"all points outside the frame",
+     "connect {d}/pts_outside.txt --bbox 100 100 200 200 -o {d}/out.eps", "inside the frame"},
+    // Untrusted bytes in names (class 8): escaped in the one-line message.
+    {"control bytes in a name", "preprocess {d}/ctl*name*.png -o {d}/out.png", "\\x1b[2Jname\\x07"},
+    {"control bytes in a missing name",
+     "preprocess \"$(printf 'a\\033]0;x\\007\\nb')\" -o {d}/out.png", "a\\x1b]0;x\\x07\\x0ab"},
     // Degenerate but valid: documented results, exit 0.
+    {"PNM comment after maxval", "preprocess {d}/comment.pgm -o {d}/out.svg", nullptr},
+    {"whole JPEG", "preprocess {d}/whole.jpg -o {d}/out.svg", nullptr},
+    {"negative point coordinates", "connect {d}/pts_negative.txt --style mst -o {d}/out.svg",
+     nullptr},
     {"single-pixel image", "render {d}/one.pgm -n 5 --style delaunay -o {d}/out.svg", nullptr},
     {"more points than pixels", "render {d}/tiny.pgm -n 100 --style mst -o {d}/out.svg", nullptr},
     {"4000x1 image", "render {d}/strip.pgm -n 200 --style voronoi -o {d}/out.svg", nullptr},

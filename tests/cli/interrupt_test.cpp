@@ -1,5 +1,5 @@
-// SIGINT / SIGTERM during a long render: the command stops cleanly (one-line message,
-// exit 2), and neither the output nor a temporary file is left behind.
+// SIGINT / SIGTERM during a long render: the command stops cleanly and promptly (one-line
+// message, exit 2), and neither the output nor a temporary file is left behind.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -27,9 +27,12 @@ int run_and_signal(const std::string& dir, int sig, double after_seconds) {
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(after_seconds));
+  const auto sent = std::chrono::steady_clock::now();
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
+  // Whatever the stage was doing, one signal stops it within the watchdog's grace.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count(), 3.0);
   return status;
 }
 
