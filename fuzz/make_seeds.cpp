@@ -24,7 +24,9 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   using scribble::test::Bytes;
   const fs::path dir = argv[1];
-  for (const char* sub : {"image", "points", "tsplib", "svg"}) fs::create_directories(dir / sub);
+  for (const char* sub : {"image", "points", "tsplib", "svg", "write"}) {
+    fs::create_directories(dir / sub);
+  }
   Bytes grey(8 * 4);
   for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<std::uint8_t>(i * 8);
   using scribble::test::encode_png;
@@ -44,6 +46,17 @@ int main(int argc, char** argv) {
   put(dir / "image/p3.ppm", "P3 1 2 65535 1 2 3 65535 0 0\n");
   put(dir / "image/p5.pgm", std::string("P5 2 1 255\n") + char(10) + char(200));
   put(dir / "image/p6.ppm", std::string("P6 1 1 255\n") + "abc");
+  put(dir / "image/p5-comment.pgm",
+      std::string("P5 2 1 255# after maxval\n") + char(10) + char(200));
+  // write: format, option mask, then small numbers (even bytes) or raw doubles (odd bytes).
+  put(dir / "write/small.bin", std::string("\x00\x00\x10\x40\x10\x40\x02\x01\x00\x01"
+                                           "\x02\x30\x02\x40\x02\x50\x02\x60\x02\x70\x02"
+                                           "\x20\x00\x01",
+                                           24));
+  put(dir / "write/huge.bin",
+      std::string("\x03\x07\x01\x00\x00\x00\x00\x00\x00\xf0\x7f\x00\x40\x00\x40\x00"
+                  "\x40\x00\x40\x00\x01\x01\x00\x00\x00\x00\x00\x00\x30\x7e\x00\x20",
+                  32));
   put(dir / "points/plain.txt", "# x y\n1 2\n3.5 4e1\n-0.5 .25\n");
   put(dir / "points/header.txt", "# scribble points 100 50 1234.5\n10 10\n20 30 # c\n");
   put(dir / "tsplib/euc.tsp",

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 harnesses=("$@")
-if ((${#harnesses[@]} == 0)); then harnesses=(image points tsplib svg); fi
+if ((${#harnesses[@]} == 0)); then harnesses=(image points tsplib svg write); fi
 cmake --preset fuzz >/dev/null
 targets=(fuzz_make_seeds)
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
