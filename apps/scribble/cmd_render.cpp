@@ -15,9 +15,16 @@ namespace {
 // A render can succeed and still not be what was asked for: say so.
 void warn_if_degenerate(const GlobalOptions& global, const RenderResult& r, bool fixed_width) {
   const double ratio = r.ink.measured_ratio;
+  char line[256];
+  if (r.count > r.image_ink) {
+    std::snprintf(line, sizeof line,
+                  "warning: %d points for an image whose ink covers %.1f pixels: the points "
+                  "crowd into a few pixels (use fewer points or a larger image)",
+                  r.count, r.image_ink);
+    summary(global, line);
+  }
   const bool off = fixed_width ? !(ratio > 0.01) : !(ratio > 0.8 && ratio < 1.25);
   if (!off) return;
-  char line[256];
   std::snprintf(line, sizeof line,
                 "warning: the drawing carries %.1f %% of the image's ink with %d points%s",
                 100.0 * ratio, r.count,
@@ -101,12 +108,11 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     ro.validate();
     validated_write_options(args->plot);
     const Image image = load_input(args->input, global);
-    const double mm = mm_per_unit(args->plot, image.width, image.height);
+    const double mm = plot_mm_per_unit(image.width, image.height, plot_options(args->plot));
     if (args->plot.pen_width_mm > 0) ro.pen_width = args->plot.pen_width_mm / mm;
     check_memory(global, image.width, image.height, ro.count);
     const RenderResult r = render(image, ro);
-    const std::string plot_line =
-        finish_and_write(r.drawing, args->plot, args->output, format, WriteOptions{});
+    const std::string plot_line = finish_and_write(r.drawing, args->plot, args->output, format);
     char line[512];
     const bool dots = r.drawing.lines.empty();
     std::snprintf(line, sizeof line,

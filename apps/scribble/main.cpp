@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     finish_stdout();
     return 0;
   } catch (const scribble::Error& e) {
+    stop_watchdog();
     std::cerr << "scribble: " << printable(e.what()) << '\n';
   } catch (const std::bad_alloc&) {
     std::cerr << "scribble: memory: out of memory (try a smaller image or fewer points)\n";

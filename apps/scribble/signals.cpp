@@ -53,6 +53,8 @@ void install_signal_handlers() {
 
 bool interrupted() { return g_interrupted != 0; }
 
+void stop_watchdog() { ::alarm(0); }
+
 void guard_standard_streams() {
   for (int fd = 0; fd <= 2; ++fd) {
     if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;

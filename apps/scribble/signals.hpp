@@ -9,6 +9,8 @@ namespace scribble::cli {
 
 void install_signal_handlers();
 bool interrupted();
+// Called once main has its one-line message to print: the watchdog must not print a second.
+void stop_watchdog();
 
 // Standard streams closed at start are reopened (so no file opened later can take their
 // descriptor); a closed standard output is reopened on a device that refuses writes, and
