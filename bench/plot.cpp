@@ -58,20 +58,24 @@ int main(int argc, char** argv) {
     ro.tour.time_limit = 5.0;
     const double t0 = now();
     const RenderResult r = render(image, ro);
-    const PlotStats naive = plot_stats(one_stroke_per_segment(r.drawing));
-    const PlotStats chained = plot_stats(r.drawing);
-    const Drawing best = optimize_strokes(r.drawing);
-    const PlotStats after = plot_stats(best);
-    const Drawing placed = place_on_page(best, a4);
+    PlotOptions po;
+    po.page = a4;
+    po.optimize = false;
+    const PlotResult naive = plot(one_stroke_per_segment(r.drawing), po);
+    const PlotResult chained = plot(r.drawing, po);
+    po.optimize = true;
+    const PlotResult best = plot(r.drawing, po);
+    const PlotStats& after = best.after;
     WriteOptions wo;
-    wo.width_mm = a4.width_mm;
-    write_drawing(placed, tmp, Format::kSvg, wo);
+    wo.width_mm = best.width_mm;
+    write_drawing(best.drawing, tmp, Format::kSvg, wo);
     const double bytes = static_cast<double>(std::filesystem::file_size(tmp));
     std::printf("%-13s %8zu %8zu %8zu %8zu %8zu %9.1f %9.1f %7.1f %6.3f %6.1f %6.1f   (%.1f s)\n",
-                std::string(style_name(s)).c_str(), after.segments, naive.strokes, chained.strokes,
-                after.strokes, after.stroke_lower_bound, naive.travel_length * mm / 1000.0,
-                after.travel_length * mm / 1000.0, after.drawn_length * mm / 1000.0,
-                r.ink.measured_ratio, bytes / static_cast<double>(after.vertices),
+                std::string(style_name(s)).c_str(), after.segments, naive.after.strokes,
+                chained.after.strokes, after.strokes, after.stroke_lower_bound,
+                naive.after.travel_length / 1000.0, after.travel_length / 1000.0,
+                after.drawn_length / 1000.0, r.ink.measured_ratio,
+                bytes / static_cast<double>(after.vertices),
                 bytes / static_cast<double>(after.segments), now() - t0);
     std::fflush(stdout);
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "plot_options.hpp"
 #include "scribble/connect.hpp"
 #include "scribble/error.hpp"
 #include "scribble/pipeline.hpp"
@@ -19,14 +20,18 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       "POINTS is the .txt format of 'scribble stipple' (\"x y\" per line, '#' comments), or -\n"
       "for stdin. The frame comes from the file's '# scribble points W H INK' header, from\n"
       "--bbox, or from the points' extent. Line width: --line-width, else equal ink when the\n"
-      "header gives the image's ink, else 0 (the thinnest line the device draws).\n\n"
+      "header gives the image's ink, else 0 (the thinnest line the device draws); with\n"
+      "--pen-width, the pen's width at the drawing's physical size. Strokes are merged and\n"
+      "ordered for the plotter as in 'render' (not with --bbox: the paper's appendix EPS).\n\n"
       "Examples:\n"
       "  scribble connect pts.txt --style delaunay -o d.svg\n"
+      "  scribble connect pts.txt --style delaunay --page a4 --pen-width 0.5 -o d.svg\n"
       "  scribble connect --style voronoi --bbox 0 0 512 512 -o - < pts.txt > v.eps");
   struct Args {
     std::string input = "-", output, style = "delaunay", format;
     std::vector<double> bbox;
-    double line_width = -1.0, time = 30.0, width_mm = 0.0;
+    double line_width = -1.0, time = 30.0;
+    PlotArgs plot;
     std::int64_t kicks = -1;
     std::uint64_t seed = 1;
   };
@@ -43,7 +48,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--kicks", args->kicks, "TSP: improvement kicks (default 2 per point)");
   cmd->add_option("--time", args->time, "TSP: cap on the tour's seconds (default 30)");
   add_seed_option(*cmd, args->seed, "Random seed (default 1)");
-  cmd->add_option("--width", args->width_mm, "Physical width in mm (default 0.25 mm per unit)");
+  add_plot_options(*cmd, args->plot);
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     ConnectOptions co;
@@ -57,10 +62,15 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
                           : args->output == "-" ? Format::kEps
                                                 : format_for_path(args->output);
-    WriteOptions wo;
-    wo.width_mm = args->width_mm;
-    if (!args->bbox.empty()) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
-    wo.validate();  // before any work
+    const bool appendix = !args->bbox.empty();
+    if (appendix && (!args->plot.page.empty() || args->plot.pen_width_mm > 0)) {
+      throw Error("--bbox",
+                  "draws in point-file units: it cannot be combined with --page or "
+                  "--pen-width");
+    }
+    WriteOptions wo = validated_write_options(args->plot);  // before any work
+    if (appendix) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
+    wo.validate();
     PointSet set = read_points_file(args->input);
     if (set.points.empty()) throw Error(args->input == "-" ? "stdin" : args->input, "no points");
     const std::string source = args->input == "-" ? "stdin" : args->input;
@@ -92,7 +102,10 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     }
     Drawing d = connect(inside, w, h, co);
     InkReport ink;
-    if (args->line_width >= 0.0) {
+    if (args->plot.pen_width_mm > 0) {
+      const double mm = plot_mm_per_unit(w, h, plot_options(args->plot));
+      (d.lines.empty() ? d.dot_diameter : d.line_width) = args->plot.pen_width_mm / mm;
+    } else if (args->line_width >= 0.0) {
       (d.lines.empty() ? d.dot_diameter : d.line_width) = args->line_width;
     } else if (set.image_ink > 0.0 && args->bbox.empty()) {
       InkOptions io;
@@ -112,7 +125,9 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       if (format != Format::kEps) throw Error("--bbox", "with an offset origin needs EPS output");
       d.width = x0 + w, d.height = y0 + h;
     }
-    write_drawing(d, args->output, format, wo);
+    const std::string plot_line =
+        appendix ? std::string() : finish_and_write(d, args->plot, args->output, format);
+    if (appendix) write_drawing(d, args->output, format, wo);
     char line[384];
     std::snprintf(line, sizeof line, "%s: %zu points (%zu outside the frame), %zu segments",
                   std::string(style_name(co.style)).c_str(), inside.size(),
@@ -126,6 +141,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       text += line;
     }
     summary(global, text);
+    if (!plot_line.empty()) summary(global, plot_line);
   };
 }
 

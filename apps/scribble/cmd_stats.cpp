@@ -21,40 +21,46 @@ Runner add_stats_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string input;
     bool optimized = false;
-    double speed = 20.0, travel_speed = 60.0, pen_lift = 0.2;
+    PlotSpeeds speeds;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("SVG", args->input, "SVG file written by scribble")->required();
   cmd->add_flag("--optimized", args->optimized,
-                "Also report after Euler-trail merging and ordering");
-  cmd->add_option("--speed", args->speed, "Drawing speed mm/s (default 20)");
-  cmd->add_option("--travel-speed", args->travel_speed, "Pen-up speed mm/s (default 60)");
-  cmd->add_option("--pen-lift", args->pen_lift, "Seconds per pen lift (default 0.2)");
+                "Also report after Euler-trail merging and ordering (never more travel or pen "
+                "lifts than the file has)");
+  cmd->add_option("--speed", args->speeds.draw_mm_per_s, "Drawing speed mm/s (default 20)");
+  cmd->add_option("--travel-speed", args->speeds.travel_mm_per_s, "Pen-up speed mm/s (default 60)");
+  cmd->add_option("--pen-lift", args->speeds.seconds_per_lift,
+                  "Seconds per pen lift (default 0.2)");
   (void)global;
   return [cmd, args] {
     if (!cmd->parsed()) return;
+    PlotOptions po;
+    po.speeds = args->speeds;
+    po.optimize = false;
+    po.validate();
     const SvgFile svg = read_svg_file(args->input);
     const Drawing& d = svg.drawing;
     const double bytes = static_cast<double>(std::filesystem::file_size(args->input));
     const double mm = svg.mm_per_unit;
-    auto report = [&](const char* label, const Drawing& drawing) {
-      const PlotStats s = plot_stats(drawing);
-      const double unit = mm > 0 ? mm : 1.0;
-      const double minutes =
-          (s.drawn_length * unit / args->speed + s.travel_length * unit / args->travel_speed +
-           static_cast<double>(s.strokes) * args->pen_lift) /
-          60.0;
+    // In the file's own frame: its origin is where the plotter's pen starts and ends.
+    po.width_mm = mm > 0 ? mm * d.width : d.width;
+    const char* unit = mm > 0 ? "mm" : "units";
+    auto report = [&](const char* label, const PlotResult& r) {
+      const PlotStats& s = r.after;
       std::printf(
           "%s: %zu strokes (pen lifts; lower bound %zu), %zu vertices, %zu segments, drawn "
           "%.1f %s, travel %.1f %s, line width %.4g, dots %zu, %.1f bytes/vertex, about %.0f "
           "min\n",
-          label, s.strokes, s.stroke_lower_bound, s.vertices, s.segments, s.drawn_length * unit,
-          mm > 0 ? "mm" : "units", s.travel_length * unit, mm > 0 ? "mm" : "units",
-          drawing.line_width * unit, drawing.dots.size(),
-          s.vertices > 0 ? bytes / static_cast<double>(s.vertices) : 0.0, minutes);
+          label, s.strokes, s.stroke_lower_bound, s.vertices, s.segments, s.drawn_length, unit,
+          s.travel_length, unit, r.drawing.line_width * r.mm_per_unit, r.drawing.dots.size(),
+          s.vertices > 0 ? bytes / static_cast<double>(s.vertices) : 0.0, r.seconds / 60.0);
     };
-    report(args->input.c_str(), d);
-    if (args->optimized) report("optimized", optimize_strokes(d));
+    report(args->input.c_str(), plot(d, po));
+    if (args->optimized) {
+      po.optimize = true;
+      report("optimized", plot(d, po));
+    }
   };
 }
 

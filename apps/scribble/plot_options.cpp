@@ -38,26 +38,21 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
       ->group(group);
 }
 
-double mm_per_unit(const PlotArgs& a, double width, double height) {
-  if (!a.page.empty()) {
-    Drawing frame;
-    frame.width = width, frame.height = height;
-    return page_scale(frame, parse_page(a.page, a.landscape, a.margin_mm));
-  }
-  return a.width_mm > 0 ? a.width_mm / width : 0.25;
+PlotOptions plot_options(const PlotArgs& a) {
+  PlotOptions po;
+  if (!a.page.empty()) po.page = parse_page(a.page, a.landscape, a.margin_mm);
+  po.width_mm = a.width_mm;
+  po.optimize = !a.no_optimize;
+  po.speeds = {a.speed, a.travel_speed, a.pen_lift};
+  po.validate();
+  return po;
 }
 
 WriteOptions validated_write_options(const PlotArgs& a) {
-  for (double v : {a.speed, a.travel_speed}) {
-    if (!(v > 0) || !std::isfinite(v)) throw Error("--speed", "speeds must be positive");
-  }
-  if (!(a.pen_lift >= 0) || !std::isfinite(a.pen_lift)) {
-    throw Error("--pen-lift", "must be a time in seconds >= 0");
-  }
+  plot_options(a);  // throws when invalid
   if (!(a.pen_width_mm >= 0) || !(a.pen_width_mm <= limits::kMaxPhysicalMm)) {
     throw Error("--pen-width", "must be a positive width in mm");
   }
-  if (!a.page.empty()) parse_page(a.page, a.landscape, a.margin_mm);  // throws when invalid
   WriteOptions wo;
   wo.width_mm = a.width_mm;
   wo.layer_split_length = a.layer_split_mm;
@@ -69,36 +64,22 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   return wo;
 }
 
-std::string finish_and_write(Drawing d, const PlotArgs& a, const std::string& path, Format format,
-                             WriteOptions wo) {
-  const WriteOptions checked = validated_write_options(a);
-  wo.gcode_pen_up = checked.gcode_pen_up;
-  wo.gcode_pen_down = checked.gcode_pen_down;
-  wo.gcode_feed = checked.gcode_feed;
-  wo.gcode_travel_feed = checked.gcode_travel_feed;
-  const double mm = mm_per_unit(a, d.width, d.height);
-  const PlotStats before = plot_stats(d);
-  if (!a.no_optimize) d = optimize_strokes(d);
-  const PlotStats after = plot_stats(d);
-  if (!a.page.empty()) {
-    d = place_on_page(d, parse_page(a.page, a.landscape, a.margin_mm));
-    wo.width_mm = d.width;
-    wo.layer_split_length = a.layer_split_mm;
-  } else {
-    wo.width_mm = mm * d.width;
-    wo.layer_split_length = a.layer_split_mm / mm;
-  }
-  write_drawing(d, path, format, wo);
-  const double seconds = after.drawn_length * mm / a.speed +
-                         after.travel_length * mm / a.travel_speed +
-                         static_cast<double>(after.strokes) * a.pen_lift;
+std::string finish_and_write(const Drawing& d, const PlotArgs& a, const std::string& path,
+                             Format format) {
+  WriteOptions wo = validated_write_options(a);
+  const PlotResult r = plot(d, plot_options(a));
+  wo.width_mm = r.width_mm;
+  wo.layer_split_length = a.layer_split_mm / r.mm_per_unit;
+  write_drawing(r.drawing, path, format, wo);
   char line[512];
   std::snprintf(line, sizeof line,
                 "plot: %zu pen lifts (lower bound %zu; %zu before optimising), drawn %.0f mm, "
-                "travel %.0f mm (%.0f before), %zu vertices, about %.0f min",
-                after.strokes, after.stroke_lower_bound, before.strokes, after.drawn_length * mm,
-                after.travel_length * mm, before.travel_length * mm, after.vertices,
-                seconds / 60.0);
+                "travel %.0f mm (%.0f before), %zu vertices, pen %.3g mm, about %.0f min",
+                r.after.strokes, r.after.stroke_lower_bound, r.before.strokes, r.after.drawn_length,
+                r.after.travel_length, r.before.travel_length, r.after.vertices,
+                r.drawing.lines.empty() ? r.drawing.dot_diameter * r.mm_per_unit
+                                        : r.drawing.line_width * r.mm_per_unit,
+                r.seconds / 60.0);
   return line;
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli.hpp"
 #include "scribble/drawing.hpp"
+#include "scribble/plot.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
@@ -25,16 +26,16 @@ struct PlotArgs {
 
 void add_plot_options(CLI::App& cmd, PlotArgs& args);
 
-// Millimetres per drawing unit for a W x H frame (page fit, --width, or 0.25 mm).
-double mm_per_unit(const PlotArgs& args, double width, double height);
+// The library's plot options from the flags (page parsed, values checked): throws Error.
+PlotOptions plot_options(const PlotArgs& args);
 
 // Checks every page, pen and plotter option (before any work is done) and returns the write
 // options they give. Throws Error naming the flag.
 WriteOptions validated_write_options(const PlotArgs& args);
 
-// Optimises strokes (unless --no-optimize), places the drawing on the page, writes it, and
+// The plot stage (placement, stroke optimisation, statistics), then writes the drawing and
 // returns a one-line report of pen lifts, drawn and travel length (mm) and plot time.
-std::string finish_and_write(Drawing drawing, const PlotArgs& args, const std::string& path,
-                             Format format, WriteOptions options);
+std::string finish_and_write(const Drawing& drawing, const PlotArgs& args, const std::string& path,
+                             Format format);
 
 }  // namespace scribble::cli

@@ -148,16 +148,36 @@ std::vector<Polyline> order_strokes(std::vector<Polyline> strokes) {
   return ordered;
 }
 
+std::size_t stroke_count(const Drawing& d) {
+  std::size_t n = d.dots.size();
+  for (const Polyline& l : d.lines) n += l.points.empty() ? 0 : 1;
+  return n;
+}
+
+// Pen-up travel from the origin through every stroke and dot and back, as plot_stats counts it.
+double travel_of(const Drawing& d) {
+  Point at{0.0, 0.0};
+  double travel = 0.0;
+  for (const Polyline& l : d.lines) {
+    if (l.points.empty()) continue;
+    travel += distance(at, l.points.front());
+    at = stroke_end(l);
+  }
+  for (const Point& p : d.dots) {
+    travel += distance(at, p);
+    at = p;
+  }
+  return travel + distance(at, Point{0.0, 0.0});
+}
+
 }  // namespace
 
 PlotStats plot_stats(const Drawing& d) {
   PlotStats st;
-  Point at{0.0, 0.0};
   for (const Polyline& l : d.lines) {
     if (l.points.empty()) continue;
     ++st.strokes;
     st.vertices += l.points.size();
-    st.travel_length += distance(at, l.points.front());
     for (std::size_t i = 1; i < l.points.size(); ++i) {
       st.drawn_length += distance(l.points[i - 1], l.points[i]);
     }
@@ -166,15 +186,10 @@ PlotStats plot_stats(const Drawing& d) {
       st.drawn_length += distance(l.points.back(), l.points.front());
       ++st.segments;
     }
-    at = stroke_end(l);
   }
-  for (const Point& p : d.dots) {
-    ++st.strokes;
-    ++st.vertices;
-    st.travel_length += distance(at, p);
-    at = p;
-  }
-  st.travel_length += distance(at, Point{0.0, 0.0});
+  st.strokes += d.dots.size();
+  st.vertices += d.dots.size();
+  st.travel_length = travel_of(d);
   st.stroke_lower_bound =
       detail::build_graph(detail::segments_of(d.lines)).trail_lower_bound() + d.dots.size();
   return st;
@@ -182,18 +197,28 @@ PlotStats plot_stats(const Drawing& d) {
 
 Drawing optimize_strokes(const Drawing& d, const StrokeOptions& o) {
   Drawing out = d;
-  if (o.merge) out.lines = detail::chain_segments(detail::segments_of(d.lines));
-  if (o.order) {
-    out.lines = order_strokes(std::move(out.lines));
-    if (!out.dots.empty()) {
-      std::vector<Polyline> dots;
-      dots.reserve(out.dots.size());
-      for (const Point& p : out.dots) dots.push_back(Polyline{{p}, false});
-      dots = order_strokes(std::move(dots));
-      for (std::size_t i = 0; i < dots.size(); ++i) out.dots[i] = dots[i].points[0];
-    }
+  if (o.order && !out.dots.empty()) {
+    std::vector<Polyline> dots;
+    dots.reserve(out.dots.size());
+    for (const Point& p : out.dots) dots.push_back(Polyline{{p}, false});
+    dots = order_strokes(std::move(dots));
+    for (std::size_t i = 0; i < dots.size(); ++i) out.dots[i] = dots[i].points[0];
+    if (travel_of(out) > travel_of(d)) out.dots = d.dots;
   }
-  return out;
+  const Drawing dots_done = out;
+  if (o.merge) out.lines = detail::chain_segments(detail::segments_of(d.lines));
+  if (o.order) out.lines = order_strokes(std::move(out.lines));
+  // Rebuilt strokes ordered from scratch can travel further than strokes that were already
+  // ordered (another origin, another greedy start): then only reorder, or keep, the given ones.
+  auto no_worse = [&](const Drawing& x) {
+    return stroke_count(x) <= stroke_count(dots_done) && travel_of(x) <= travel_of(dots_done);
+  };
+  if (no_worse(out)) return out;
+  if (o.order && o.merge) {
+    out.lines = order_strokes(d.lines);
+    if (no_worse(out)) return out;
+  }
+  return dots_done;
 }
 
 }  // namespace scribble

@@ -258,6 +258,56 @@ TEST_F(CliTest, PlotterOutputs) {
   EXPECT_EQ(downs, 1u);
 }
 
+// The number after `key` in `text` (e.g. "travel 160 mm"), NaN when absent.
+double number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key);
+  return at == std::string::npos ? std::nan("") : std::atof(text.c_str() + at + key.size());
+}
+
+// One plot stage: what render reports is what stats reads back from the file, and stats'
+// --optimized never claims more travel or lifts than the file has.
+TEST_F(CliTest, RenderAndStatsAgreeOnTravelAndTime) {
+  for (const char* style : {"delaunay", "voronoi", "rd-maze", "stipples"}) {
+    SCOPED_TRACE(style);
+    Result r = scribble(std::string("render -o ") + path("p.svg") + " --style " + style +
+                            " -n 1500 --calibrate 0 --iterations 5 --page a4 --pen-width 2",
+                        dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Result s = scribble("stats --optimized " + path("p.svg"), dir_);
+    ASSERT_EQ(s.code, 0) << s.err;
+    const std::string file = s.out.substr(0, s.out.find("\noptimized"));
+    const std::string optimized = s.out.substr(s.out.find("\noptimized"));
+    const double travel = number_after(r.err, "travel "),
+                 stats_travel = number_after(file, "travel ");
+    EXPECT_NEAR(stats_travel, travel, 0.005 * travel + 0.5) << r.err << "\n" << s.out;
+    EXPECT_NEAR(number_after(file, "drawn "), number_after(r.err, "drawn "),
+                0.005 * number_after(r.err, "drawn ") + 0.5);
+    EXPECT_NEAR(number_after(file, "about "), number_after(r.err, "about "), 1.0);
+    EXPECT_LE(number_after(optimized, "travel "), stats_travel + 0.05) << s.out;
+    EXPECT_LE(number_after(optimized, ": "), number_after(file, ": ")) << s.out;  // strokes
+    EXPECT_NE(r.err.find("pen 2 mm"), std::string::npos) << r.err;
+  }
+}
+
+// connect is plotted like render: on a page, with the pen's width.
+TEST_F(CliTest, ConnectOnAPageWithAPen) {
+  std::ofstream pts(path("pts.txt"));
+  for (int i = 0; i < 300; ++i) pts << (i * 37) % 500 + 3 << ' ' << (i * 91) % 500 + 5 << '\n';
+  pts.close();
+  Result r = scribble("connect " + path("pts.txt") +
+                          " --style delaunay --page a4 --pen-width 0.5 -o " + path("x.svg"),
+                      dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const scribble::Drawing d = scribble::read_svg_drawing(path("x.svg"));
+  EXPECT_DOUBLE_EQ(d.width, 210.0);
+  EXPECT_NEAR(d.line_width, 0.5, 1e-6);  // page units are mm
+  EXPECT_NE(r.err.find("pen lifts"), std::string::npos) << r.err;
+  expect_error(
+      scribble("connect " + path("pts.txt") + " --bbox 0 0 512 512 --page a4 -o " + path("y.eps"),
+               dir_),
+      "--bbox");
+}
+
 TEST_F(CliTest, ConnectEpsRendersWithGhostscript) {
   if (std::system("command -v gs >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ghostscript";
   std::ofstream pts(path("pts.txt"));

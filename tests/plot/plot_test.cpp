@@ -142,3 +142,55 @@ TEST(PlotTest, LayersSplitByDrawnLength) {
 
 }  // namespace
 }  // namespace scribble
+
+namespace scribble {
+namespace {
+
+// Optimising what is already optimised — in another frame, so the greedy order starts
+// elsewhere — never makes it worse: no more pen lifts, no more pen-up travel.
+TEST(PlotTest, OptimizingNeverAddsTravelOrLifts) {
+  for (unsigned seed : {11u, 12u, 13u, 14u, 15u}) {
+    const Drawing once = optimize_strokes(random_network(seed, 400));
+    const Drawing placed = place_on_page(once, parse_page("a4", false, 10));
+    const PlotStats given = plot_stats(placed);
+    const PlotStats again = plot_stats(optimize_strokes(placed));
+    EXPECT_LE(again.strokes, given.strokes);
+    EXPECT_LE(again.travel_length, given.travel_length + 1e-9);
+    EXPECT_NEAR(again.drawn_length, given.drawn_length, 1e-6);
+  }
+}
+
+// The plot stage: its figures are the written drawing's own, in mm, and the time estimate is
+// the one formula.
+TEST(PlotTest, PlotReportsTheDrawingItReturns) {
+  const Drawing d = random_network(21, 300);
+  PlotOptions po;
+  po.page = parse_page("a5", true, 8);
+  const PlotResult r = plot(d, po);
+  EXPECT_DOUBLE_EQ(r.mm_per_unit, 1.0);
+  EXPECT_DOUBLE_EQ(r.width_mm, 210.0);
+  const PlotStats own = plot_stats(r.drawing);
+  EXPECT_DOUBLE_EQ(r.after.travel_length, own.travel_length);
+  EXPECT_DOUBLE_EQ(r.after.drawn_length, own.drawn_length);
+  EXPECT_LE(r.after.strokes, r.before.strokes);
+  EXPECT_LE(r.after.travel_length, r.before.travel_length);
+  const double s = page_scale(d, *po.page);
+  EXPECT_NEAR(r.after.drawn_length, plot_stats(d).drawn_length * s, 1e-6);
+  EXPECT_DOUBLE_EQ(r.seconds, plot_seconds(r.after, po.speeds));
+  EXPECT_DOUBLE_EQ(plot_seconds(r.after, po.speeds),
+                   r.after.drawn_length / 20.0 + r.after.travel_length / 60.0 +
+                       0.2 * static_cast<double>(r.after.strokes));
+  // Without a page: the drawing's own units at 0.25 mm each, or at the given width.
+  PlotOptions own_units;
+  own_units.optimize = false;
+  const PlotResult u = plot(d, own_units);
+  EXPECT_DOUBLE_EQ(u.mm_per_unit, 0.25);
+  EXPECT_NEAR(u.after.travel_length, plot_stats(d).travel_length * 0.25, 1e-9);
+  own_units.width_mm = 300.0;
+  EXPECT_DOUBLE_EQ(plot(d, own_units).mm_per_unit, 10.0);
+  own_units.speeds.travel_mm_per_s = -1.0;
+  EXPECT_THROW(plot(d, own_units), Error);
+}
+
+}  // namespace
+}  // namespace scribble

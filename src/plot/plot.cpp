@@ -1,0 +1,74 @@
+// The plot stage: placement on the page, stroke optimisation in the frame the plotter uses
+// (its origin is where the pen starts and ends), statistics and the time estimate.
+#include "scribble/plot.hpp"
+
+#include <cmath>
+
+#include "scribble/error.hpp"
+#include "scribble/limits.hpp"
+
+namespace scribble {
+namespace {
+
+constexpr double kDefaultMmPerUnit = 0.25;
+
+bool positive_finite(double v) { return v > 0.0 && std::isfinite(v); }
+
+}  // namespace
+
+double plot_seconds(const PlotStats& s, const PlotSpeeds& v) {
+  return s.drawn_length / v.draw_mm_per_s + s.travel_length / v.travel_mm_per_s +
+         static_cast<double>(s.strokes) * v.seconds_per_lift;
+}
+
+PlotStats in_mm(PlotStats s, double mm_per_unit) {
+  s.drawn_length *= mm_per_unit;
+  s.travel_length *= mm_per_unit;
+  return s;
+}
+
+void PlotOptions::validate() const {
+  if (!(width_mm >= 0.0) || !(width_mm <= limits::kMaxPhysicalMm)) {
+    throw Error("--width", "must be a physical width in mm (0.." +
+                               std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) + ")");
+  }
+  if (!positive_finite(speeds.draw_mm_per_s) || !positive_finite(speeds.travel_mm_per_s)) {
+    throw Error("--speed", "speeds must be positive");
+  }
+  if (!(speeds.seconds_per_lift >= 0.0) || !std::isfinite(speeds.seconds_per_lift)) {
+    throw Error("--pen-lift", "must be a time in seconds >= 0");
+  }
+}
+
+double plot_mm_per_unit(double width, double height, const PlotOptions& o) {
+  if (o.page) {
+    Drawing frame;
+    frame.width = width, frame.height = height;
+    return page_scale(frame, *o.page);
+  }
+  return o.width_mm > 0.0 ? o.width_mm / width : kDefaultMmPerUnit;
+}
+
+PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
+  o.validate();
+  PlotResult r;
+  if (o.page) {
+    r.drawing = place_on_page(drawing, *o.page);
+    r.mm_per_unit = 1.0;
+  } else {
+    r.drawing = drawing;
+    r.mm_per_unit = plot_mm_per_unit(drawing.width, drawing.height, o);
+  }
+  r.width_mm = r.drawing.width * r.mm_per_unit;
+  r.before = in_mm(plot_stats(r.drawing), r.mm_per_unit);
+  if (o.optimize) {
+    r.drawing = optimize_strokes(r.drawing);
+    r.after = in_mm(plot_stats(r.drawing), r.mm_per_unit);
+  } else {
+    r.after = r.before;
+  }
+  r.seconds = plot_seconds(r.after, o.speeds);
+  return r;
+}
+
+}  // namespace scribble
