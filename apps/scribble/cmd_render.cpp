@@ -68,7 +68,8 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   add_tone_options(*cmd, args->render.tone, args->contrast);
   cmd->add_option("--method", args->method, "Stippling method: cccvt (default), wcvt, sample");
   cmd->add_option("--iterations", args->render.stipple.max_iterations,
-                  "Stippling iterations limit (default 50)");
+                  "Stippling iterations limit (default " +
+                      std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->render.stipple.seed, "Random seed (default 1)");
   cmd->add_option("--kicks", args->render.tour.max_kicks,
                   "TSP: improvement kicks (default 2 per point; the tour then depends only on "

@@ -1,7 +1,7 @@
 // The connect stage: stipples to line drawings. Graph styles (MST, Delaunay) come from the
 // Delaunay triangulation (the Euclidean MST is a subgraph of it, so Kruskal over its edges
 // gives the MST in O(n log n)); the dual styles (Voronoi, cubes, and the centroid variants of
-// Ahmed 2015, Fig. 3 and 5) join per-triangle centres. See docs/connect.md.
+// Ahmed 2015, Fig. 3 and 5) join per-triangle centres. See docs/pipeline.md.
 #include "scribble/connect.hpp"
 
 #include <algorithm>
