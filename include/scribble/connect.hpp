@@ -50,9 +50,10 @@ struct ConnectOptions {
 
 // Connects `points` inside the frame [0, width] x [0, height]. Geometry only: line width and
 // dot size are left at their defaults (apply_equal_ink in pipeline.hpp sets them).
-// Voronoi-like segments are clipped to the frame, and the frame closes unbounded cells. Degenerate input (0-2 points, collinear,
-// duplicates) gives the drawing that input defines: no triangles means no Voronoi/cubes
-// segments; Delaunay and MST of collinear points are the path through them.
+// Voronoi-like segments are clipped to the frame, and the frame closes unbounded cells.
+// Degenerate input (0-2 points, collinear, duplicates) gives the drawing that input defines:
+// no triangles means no Voronoi/cubes segments; Delaunay and MST of collinear points are the
+// path through them.
 // RD styles need the density (see render()); connect() throws Error("--style", ...) for them.
 Drawing connect(const std::vector<Point>& points, double width, double height,
                 const ConnectOptions& options);
