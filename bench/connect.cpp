@@ -83,9 +83,10 @@ int main(int argc, char** argv) {
     const double base = now() - t0;
     std::printf("%-12s %9ld %9.3f %11s %10s %9.0f\n", "cgal+kruskal", n, base, "-", "-",
                 peak_rss_mb());
-    for (scribble::Style s :
-         {scribble::Style::kMst, scribble::Style::kDelaunay, scribble::Style::kVoronoi,
-          scribble::Style::kCubes, scribble::Style::kOrganic, scribble::Style::kCubesEven}) {
+    for (const scribble::StyleInfo& info : scribble::styles()) {
+      // The triangulation styles (the tour has its own bench, bench_tsp).
+      if (info.family != scribble::StyleFamily::kPointGraph || info.one_stroke) continue;
+      const scribble::Style s = info.style;
       scribble::ConnectOptions o;
       o.style = s;
       t0 = now();

@@ -46,11 +46,10 @@ int main(int argc, char** argv) {
   std::printf("%-13s %8s %8s %8s %8s %8s %9s %9s %7s %6s %6s %6s\n", "style", "segments", "naive",
               "chained", "optim", "bound", "travel0 m", "travel m", "drawn m", "ink", "B/vert",
               "B/seg");
-  const Style styles[] = {Style::kTsp,    Style::kMst,     Style::kDelaunay,  Style::kVoronoi,
-                          Style::kCubes,  Style::kOrganic, Style::kCubesEven, Style::kRdEdges,
-                          Style::kRdTree, Style::kRdMaze,  Style::kRdLoop,    Style::kRdLoopRound};
   const std::string tmp = (std::filesystem::temp_directory_path() / "bench_plot.svg").string();
-  for (Style s : styles) {
+  for (const StyleInfo& info : styles()) {
+    if (info.family == StyleFamily::kDots) continue;  // a line bench: the pen draws strokes
+    const Style s = info.style;
     RenderOptions ro;
     ro.style = s;
     ro.count = n;

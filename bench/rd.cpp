@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "scribble/tone.hpp"
@@ -41,12 +42,10 @@ int main(int argc, char** argv) {
     const double td = median_seconds(repeats, [&] { divide(d, n); });
     std::printf("%-16s %8d %10.2f\n", "divide", n, 1e3 * td);
     const Division div = divide(d, n);
-    const char* names[] = {"rd-edges", "rd-tree", "rd-maze", "rd-loop", "rd-loop-round"};
-    int k = 0;
-    for (RdStyle s :
-         {RdStyle::kEdges, RdStyle::kTree, RdStyle::kMaze, RdStyle::kLoop, RdStyle::kLoopRound}) {
-      const double ts = median_seconds(repeats, [&] { rd_drawing(div, s); });
-      std::printf("%-16s %8d %10.2f\n", names[k++], n, 1e3 * ts);
+    for (const StyleInfo& s : styles()) {
+      if (s.family != StyleFamily::kDensityDivision) continue;
+      const double ts = median_seconds(repeats, [&] { rd_drawing(div, s.style); });
+      std::printf("%-16s %8d %10.2f\n", std::string(s.name).c_str(), n, 1e3 * ts);
     }
   }
   return 0;

@@ -132,9 +132,6 @@ int main(int argc, char** argv) {
     inputs.push_back(
         {name, load_image(std::string(SCRIBBLE_SHARED_DIR) + "/images/" + name + ".png")});
   }
-  const Style styles[] = {Style::kStipples, Style::kTsp,    Style::kMst,     Style::kDelaunay,
-                          Style::kVoronoi,  Style::kCubes,  Style::kOrganic, Style::kCubesEven,
-                          Style::kRdEdges,  Style::kRdTree, Style::kRdMaze,  Style::kRdLoop};
   std::vector<Row> rows;
   std::printf("tone comparison, n = %d points (rectangles for rd-*), equal ink, sigma = h and 2h\n",
               n);
@@ -142,10 +139,11 @@ int main(int argc, char** argv) {
               "MAE(2h)", "ink", "sec");
   for (const Input& in : inputs) {
     const DensityMap target = darkness(in.image);
-    for (Style s : styles) {
+    for (const StyleInfo& info : styles()) {
+      const Style s = info.style;
       for (int variant = 0; variant < (calibrate > 0 ? 3 : 2); ++variant) {
         // Stipples are calibrated as they are meant to be drawn: without pre-processing.
-        const bool pre = variant == 1 || (variant == 2 && s != Style::kStipples);
+        const bool pre = variant == 1 || (variant == 2 && info.preprocess);
         RenderOptions ro;
         ro.style = s;
         ro.count = n;

@@ -8,35 +8,10 @@
 #include "scribble/drawing.hpp"
 #include "scribble/geometry.hpp"
 #include "scribble/progress.hpp"
+#include "scribble/style.hpp"
 #include "scribble/tsp.hpp"
 
 namespace scribble {
-
-enum class Style {
-  kStipples,   // dots
-  kTsp,        // one closed tour through all points (TSP Art)
-  kMst,        // Euclidean minimum spanning tree
-  kDelaunay,   // Delaunay triangulation edges ("structure")
-  kVoronoi,    // Voronoi edges: circumcentres of adjacent triangles ("pavement")
-  kCubes,      // each triangle's circumcentre to its three vertices
-  kOrganic,    // centroids of adjacent triangles joined
-  kCubesEven,  // each triangle's centroid to its three vertices
-  // Recursive division (rd.hpp): drawn from the density, not from stipples.
-  kRdEdges,
-  kRdTree,
-  kRdMaze,
-  kRdLoop,
-  kRdLoopRound,
-};
-
-// Style names as on the command line: stipples tsp mst delaunay voronoi cubes organic
-// cubes-even rd-edges rd-tree rd-maze rd-loop rd-loop-round. parse_style throws
-// Error("--style", ...) for unknown names.
-Style parse_style(std::string_view name);
-std::string_view style_name(Style style);
-std::string style_list();  // "stipples, tsp, mst, ..." for help texts
-bool is_line_style(Style style);
-bool is_rd_style(Style style);
 
 struct ConnectOptions {
   Style style = Style::kTsp;

@@ -8,6 +8,7 @@
 #include "scribble/drawing.hpp"
 #include "scribble/geometry.hpp"
 #include "scribble/progress.hpp"
+#include "scribble/style.hpp"
 
 namespace scribble {
 
@@ -35,16 +36,13 @@ struct Division {
 // O(n log(1/eps)).
 Division divide(const DensityMap& density, int n);
 
-enum class RdStyle {
-  kEdges,      // every cut and the frame
-  kTree,       // a spanning tree: one link across each cut between facing leaves
-  kMaze,       // the edges with one door per cut where the tree crosses it: a perfect maze
-  kLoop,       // one closed non-self-intersecting curve around the tree
-  kLoopRound,  // the same with rounded corners
-};
-
-// The drawing of a division in one style (geometry only; widths are left at defaults).
-Drawing rd_drawing(const Division& division, RdStyle style);
+// The drawing of a division in one of the density-division styles (geometry only; widths are
+// left at defaults): rd-edges, every cut and the frame; rd-tree, a spanning tree, one link
+// across each cut between facing leaves; rd-maze, the cuts with one door where the tree
+// crosses each, a perfect maze; rd-loop, one closed non-self-intersecting curve around the
+// tree; rd-loop-round, the same with rounded corners. Throws Error("--style", ...) for a style
+// of another family.
+Drawing rd_drawing(const Division& division, Style style);
 
 // The tree's links as pairs of leaf indices (into division.leaves), one per internal node,
 // with the door point on the shared boundary where the link crosses the cut.

@@ -157,7 +157,7 @@ Drawing connect(const std::vector<Point>& points, double width, double height,
   d.height = height;
   const Rect frame{0.0, 0.0, width, height};
   const Style style = options.style;
-  if (is_rd_style(style)) {
+  if (style_info(style).family == StyleFamily::kDensityDivision) {
     throw Error("--style", std::string(style_name(style)) +
                                " divides the image itself and cannot connect given points "
                                "(use scribble render)");

@@ -19,25 +19,6 @@
 #include "scribble/rd.hpp"
 
 namespace scribble {
-namespace {
-
-RdStyle rd_style_of(Style style) {
-  switch (style) {
-    case Style::kRdTree:
-      return RdStyle::kTree;
-    case Style::kRdMaze:
-      return RdStyle::kMaze;
-    case Style::kRdLoop:
-      return RdStyle::kLoop;
-    case Style::kRdLoopRound:
-      return RdStyle::kLoopRound;
-    default:
-      return RdStyle::kEdges;
-  }
-}
-
-}  // namespace
-
 void RenderOptions::validate() const {
   if (count < 1 || static_cast<std::size_t>(count) > limits::kMaxPoints) {
     throw Error("-n", "point count must be 1.." + std::to_string(limits::kMaxPoints) + ", got " +
@@ -233,7 +214,8 @@ ToneCheck check_tone(const RenderResult& r, const DensityMap& dark) {
 }
 
 // Folds one measurement into the corrections: the tone curve, then the local residual.
-void update_calibration(Calibration& cal, const ToneCheck& c, const DensityMap& dark, bool dots) {
+void update_calibration(Calibration& cal, const ToneCheck& c, const DensityMap& dark,
+                        double ink_exponent) {
   cal.lut = update_lut(cal.lut, c.tone.per_sigma[0].curve);
   const Grid& g = c.grid;
   const double sigma = kLocalSigma * c.spacing;
@@ -248,7 +230,7 @@ void update_calibration(Calibration& cal, const ToneCheck& c, const DensityMap& 
     bin_sum[bin[i]] += log_q[i];
     bin_n[bin[i]] += 1.0;
   }
-  const double p = kDamping * (dots ? 1.0 : 2.0);
+  const double p = kDamping / ink_exponent;
   std::vector<double> step(bc.size());
   for (std::size_t i = 0; i < bc.size(); ++i) {
     const double residual = log_q[i] - bin_sum[bin[i]] / bin_n[bin[i]];
@@ -274,9 +256,9 @@ RenderResult render_once(const Image& image, const DensityMap& dark, const Densi
   RenderResult result;
   result.image_ink = dark.total();
   result.count = count;
-  result.preprocessed = options.preprocess.value_or(is_line_style(options.style));
-  if (is_rd_style(options.style)) {
-    result.drawing = rd_drawing(divide(density, count), rd_style_of(options.style));
+  result.preprocessed = options.preprocess.value_or(style_info(options.style).preprocess);
+  if (style_info(options.style).family == StyleFamily::kDensityDivision) {
+    result.drawing = rd_drawing(divide(density, count), options.style);
   } else {
     StippleOptions so = options.stipple;
     so.count = count;
@@ -306,14 +288,14 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
                             const RenderOptions& options) {
   RenderResult r = render_once(image, dark, density, options, options.count);
   if (!(options.pen_width > 0.0)) return r;
-  // Pen given: solve n with coverage(n) = ink. Start from the power law coverage ~ n^alpha
-  // (alpha = 1/2 for lines, 1 for dots), then secant steps on log n.
+  // Pen given: solve n with coverage(n) = ink. Start from the style's power law coverage ~
+  // n^alpha (StyleInfo::ink_exponent), then secant steps on log n.
   if (!(r.ink.measured_ratio > 0.0) && r.ink.nominal_width > 0.0) {
     throw Error("--pen-width", "too thin for this drawing: it lays down no measurable ink");
   }
   RenderResult best = r;
   double n_prev = r.count, ratio_prev = r.ink.measured_ratio;
-  double alpha = r.drawing.lines.empty() ? 1.0 : 0.5;
+  double alpha = style_info(options.style).ink_exponent;
   for (int it = 1; it < options.pen_iterations; ++it) {
     if (std::abs(ratio_prev - 1.0) < 0.02 || !(ratio_prev > 0)) break;
     const double n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
@@ -349,7 +331,7 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   if (options.pen_width > std::max(image.width, image.height) / 4.0) {
     throw Error("--pen-width", "is wider than a quarter of the drawing");
   }
-  const bool pre = options.preprocess.value_or(is_line_style(options.style));
+  const bool pre = options.preprocess.value_or(style_info(options.style).preprocess);
   const int renders = options.calibrate + 1;
   RenderOptions opts = options;
   // Render k of N reports its stages as "stipple k/N" (plain names without calibration).
@@ -368,13 +350,13 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   RenderResult r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
   if (renders == 1) return r;
   // Keep the best render seen: a pass can overshoot where stipples rearrange.
-  const bool dots = r.drawing.lines.empty();
+  const double ink_exponent = style_info(options.style).ink_exponent;
   ToneCheck check = check_tone(r, dark);
   RenderResult best = r;
   double best_mae = check.mae();
   opts.count = r.count;  // with a pen, the solved count is the next passes' first guess
   for (int k = 2; k <= renders; ++k) {
-    update_calibration(cal, check, dark, dots);
+    update_calibration(cal, check, dark, ink_exponent);
     label_progress(k);
     r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
     check = check_tone(r, dark);  // the last render is only measured, not folded in

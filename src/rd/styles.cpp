@@ -16,6 +16,7 @@
 #include <numbers>
 
 #include "geometry/segments.hpp"
+#include "scribble/error.hpp"
 #include "scribble/rd.hpp"
 
 namespace scribble {
@@ -222,14 +223,17 @@ Polyline loop_drawing(const Division& d, const std::vector<RdLink>& links, bool 
 
 }  // namespace
 
-Drawing rd_drawing(const Division& d, RdStyle style) {
+Drawing rd_drawing(const Division& d, Style style) {
+  if (style_info(style).family != StyleFamily::kDensityDivision) {
+    throw Error("--style", std::string(style_name(style)) + " is not a recursive-division style");
+  }
   Drawing out;
   const Rect frame = d.nodes[0].rect;
   out.width = frame.x1;
   out.height = frame.y1;
   std::vector<Segment> segs;
   switch (style) {
-    case RdStyle::kEdges: {
+    case Style::kRdEdges: {
       segs = frame_segments(frame);
       for (const DivisionNode& n : d.nodes) {
         if (n.child[0] >= 0) segs.push_back(cut_segment(n));
@@ -237,7 +241,7 @@ Drawing rd_drawing(const Division& d, RdStyle style) {
       out.lines = detail::chain_segments(segs);
       break;
     }
-    case RdStyle::kTree: {
+    case Style::kRdTree: {
       for (const RdLink& l : rd_links(d)) {
         Polyline p;
         p.points = {d.leaf_point(l.a), l.door, d.leaf_point(l.b)};
@@ -245,7 +249,7 @@ Drawing rd_drawing(const Division& d, RdStyle style) {
       }
       break;
     }
-    case RdStyle::kMaze: {
+    case Style::kRdMaze: {
       segs = frame_segments(frame);
       const std::vector<RdLink> links = rd_links(d);
       std::size_t li = 0;
@@ -265,9 +269,11 @@ Drawing rd_drawing(const Division& d, RdStyle style) {
       out.lines = detail::chain_segments(segs);
       break;
     }
-    case RdStyle::kLoop:
-    case RdStyle::kLoopRound:
-      out.lines.push_back(loop_drawing(d, rd_links(d), style == RdStyle::kLoopRound));
+    case Style::kRdLoop:
+    case Style::kRdLoopRound:
+      out.lines.push_back(loop_drawing(d, rd_links(d), style == Style::kRdLoopRound));
+      break;
+    default:
       break;
   }
   return out;

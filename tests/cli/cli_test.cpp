@@ -15,6 +15,7 @@
 #include "cli/run.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/image.hpp"
+#include "scribble/style.hpp"
 #include "support/synthetic.hpp"
 
 namespace {
@@ -22,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using scribble::test::Result;
+using scribble::test::slurp_file;
 
 Result scribble(const std::string& args, const std::string& dir) {
   return scribble::test::run_scribble(args, dir);
@@ -112,18 +114,25 @@ TEST_F(CliTest, ErrorConventions) {
   expect_no_leftovers({"text.png", "empty.png"});
 }
 
+double number_after(const std::string& text, const std::string& key);
+
+// Every style of the table: listed in the help, renders with equal ink, and the one-stroke
+// styles come out as one stroke.
 TEST_F(CliTest, RenderEveryStyleWritesSvg) {
-  for (const std::string style :
-       {"stipples", "tsp", "mst", "delaunay", "voronoi", "cubes", "organic", "cubes-even"}) {
+  const Result help = scribble("render --help", dir_);
+  for (const scribble::StyleInfo& info : scribble::styles()) {
+    const std::string style(info.name);
+    SCOPED_TRACE(style);
+    EXPECT_NE(help.out.find(style), std::string::npos);
     const std::string out = path(style + ".svg");
     Result r = scribble(
         "render -o " + out + " --style " + style + " -n 300 --iterations 5 --time 0.1", dir_);
-    ASSERT_EQ(r.code, 0) << style << ": " << r.err;
-    std::ifstream in(out);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    EXPECT_NE(ss.str().find("viewBox=\"0 0 512 512\""), std::string::npos) << style;
-    EXPECT_NE(r.err.find("ink ratio"), std::string::npos) << r.err;
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(slurp_file(out).find("viewBox=\"0 0 512 512\""), std::string::npos);
+    EXPECT_NEAR(number_after(r.err, "ink ratio "), 1.0, 0.05) << r.err;
+    if (info.one_stroke) {
+      EXPECT_EQ(number_after(r.err, "plot: "), 1.0) << r.err;
+    }
   }
 }
 

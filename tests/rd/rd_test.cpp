@@ -102,7 +102,7 @@ int leaf_containing(const Division& div, const Point& q) {
 
 TEST(RdTest, TreeIsASpanningTreeOfTheLeaves) {
   const Division div = divide(noisy_density(80, 60, 3), 150);
-  const Drawing d = rd_drawing(div, RdStyle::kTree);
+  const Drawing d = rd_drawing(div, Style::kRdTree);
   Graph g{150, {}};
   for (const Polyline& l : d.lines) {
     // Each link starts and ends at leaf points; identify them by position.
@@ -154,7 +154,7 @@ double open_length(const Rect& a, const Rect& b, const Drawing& walls) {
 
 TEST(RdTest, MazeIsPerfect) {
   const Division div = divide(noisy_density(80, 60, 5), 120);
-  const Drawing maze = rd_drawing(div, RdStyle::kMaze);
+  const Drawing maze = rd_drawing(div, Style::kRdMaze);
   Graph g{120, {}};
   for (int i = 0; i < 120; ++i) {
     for (int j = i + 1; j < 120; ++j) {
@@ -181,7 +181,7 @@ bool segments_cross(const Point& a, const Point& b, const Point& c, const Point&
          (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
 }
 
-void expect_simple_closed_loop(const Division& div, RdStyle style) {
+void expect_simple_closed_loop(const Division& div, Style style) {
   const Drawing d = rd_drawing(div, style);
   ASSERT_EQ(d.lines.size(), 1u);
   const Polyline& loop = d.lines[0];
@@ -210,14 +210,14 @@ void expect_simple_closed_loop(const Division& div, RdStyle style) {
 TEST(RdTest, LoopIsOneSimpleClosedCurve) {
   for (int n : {1, 2, 5, 60}) {
     const Division div = divide(noisy_density(50, 40, static_cast<unsigned>(n)), n);
-    expect_simple_closed_loop(div, RdStyle::kLoop);
-    expect_simple_closed_loop(div, RdStyle::kLoopRound);
+    expect_simple_closed_loop(div, Style::kRdLoop);
+    expect_simple_closed_loop(div, Style::kRdLoopRound);
   }
 }
 
 TEST(RdTest, EdgesDrawEveryCutOnce) {
   const Division div = divide(noisy_density(40, 40, 9), 50);
-  const Drawing d = rd_drawing(div, RdStyle::kEdges);
+  const Drawing d = rd_drawing(div, Style::kRdEdges);
   double cuts = 2.0 * (40 + 40);
   for (const DivisionNode& n : div.nodes) {
     if (n.child[0] >= 0) cuts += n.vertical_cut ? n.rect.height() : n.rect.width();

@@ -1,0 +1,57 @@
+// The drawing styles, described in one table that everything iterates: the command line
+// (names, help), the pipeline (which family draws a style, the tone law calibration and the
+// pen solve use), the tests and the benches. Adding a style: docs/pipeline.md, "Adding a style".
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace scribble {
+
+enum class Style {
+  kStipples,     // dots
+  kTsp,          // one closed tour through all points (TSP Art)
+  kMst,          // Euclidean minimum spanning tree
+  kDelaunay,     // Delaunay triangulation edges ("structure")
+  kVoronoi,      // Voronoi edges: circumcentres of adjacent triangles ("pavement")
+  kCubes,        // each triangle's circumcentre to its three vertices
+  kOrganic,      // centroids of adjacent triangles joined
+  kCubesEven,    // each triangle's centroid to its three vertices
+  kRdEdges,      // recursive division: every cut and the frame
+  kRdTree,       // recursive division: a spanning tree of the leaves
+  kRdMaze,       // recursive division: the cuts with one door each, a perfect maze
+  kRdLoop,       // recursive division: one closed curve around the tree
+  kRdLoopRound,  // the same with rounded corners
+};
+
+// What draws a style.
+enum class StyleFamily {
+  kDots,             // the stipples themselves, as discs
+  kPointGraph,       // lines connecting the stipples (connect())
+  kDensityDivision,  // recursive division of the density into equal-ink rectangles (rd.hpp)
+};
+
+struct StyleInfo {
+  Style style;
+  std::string_view name;  // as on the command line
+  StyleFamily family;
+  // The tone law: ink laid down grows as (point density)^ink_exponent — 1 for dots, 1/2 for
+  // lines (Ahmed 2015, eq. 5; rectangle perimeters too). Calibration raises its density
+  // corrections to 1 / ink_exponent; the pen-width solve starts from coverage ~ n^ink_exponent.
+  double ink_exponent;
+  bool one_stroke;  // the whole drawing is one closed stroke
+  bool preprocess;  // the paper's pre-processing is on by default (line styles)
+};
+
+// Every style, in the order of the enum.
+std::span<const StyleInfo> styles();
+const StyleInfo& style_info(Style style);
+
+// Style names as on the command line; parse_style throws Error("--style", ...) for unknown
+// names, listing the known ones.
+Style parse_style(std::string_view name);
+std::string_view style_name(Style style);
+std::string style_list();  // "stipples, tsp, mst, ..." for help texts
+
+}  // namespace scribble
