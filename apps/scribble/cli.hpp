@@ -68,7 +68,4 @@ void finish_stdout();
 // Seconds since `start`.
 double seconds_since(std::chrono::steady_clock::time_point start);
 
-// Lower-cased extension of a path without the dot ("" when none).
-std::string extension_of(const std::string& path);
-
 }  // namespace scribble::cli

@@ -1,14 +1,13 @@
 // scribble stipple: equal-ink stipples of an image (capacity-constrained CVT by default), as a
 // point file (.txt) or as dots of one size whose total area is the ink of the original image.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "cli.hpp"
 #include "scribble/density.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/error.hpp"
+#include "scribble/pipeline.hpp"
 #include "scribble/points.hpp"
 #include "scribble/stipple.hpp"
 #include "scribble/tone.hpp"
@@ -100,8 +99,11 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       d.width = image.width;
       d.height = image.height;
       d.dots = r.points;
-      // Equal ink: n discs of diameter D cover the ink of the original image.
-      d.dot_diameter = std::sqrt(4.0 * ink / (std::numbers::pi * static_cast<double>(so.count)));
+      // Equal ink as render sizes dots: measured coverage (overlaps count once) = the image's.
+      InkOptions io;
+      io.target_ink = ink;
+      if (cmd->count("--dot-diameter") > 0) io.fixed_width = args->dot_diameter;
+      apply_equal_ink(d, io);
       write_drawing(d, args->output);
     }
     char line[256];

@@ -12,7 +12,7 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
   const std::string group = "Page, pen and plotter";
   cmd.add_option("--page", a.page, "Page: a4 a3 a5 a2 letter legal tabloid or WxHmm")->group(group);
   cmd.add_flag("--landscape", a.landscape, "Landscape page")->group(group);
-  cmd.add_option("--margin", a.margin_mm, "Page margin in mm (default 10)")->group(group);
+  cmd.add_option("--margin", a.margin_mm, "Page margin in mm")->capture_default_str()->group(group);
   cmd.add_option("--width", a.width_mm, "Without --page: physical width in mm (default 0.25 mm/px)")
       ->group(group);
   cmd.add_option("--pen-width", a.pen_width_mm,
@@ -25,16 +25,28 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
   cmd.add_option("--layer-split-length", a.layer_split_mm,
                  "Split strokes into layers of at most this drawn length in mm (pen changes)")
       ->group(group);
-  cmd.add_option("--speed", a.speed, "Plot-time estimate: drawing speed mm/s (default 20)")
+  PlotSpeeds& v = a.speeds;
+  cmd.add_option("--speed", v.draw_mm_per_s, "Plot-time estimate: drawing speed mm/s")
+      ->capture_default_str()
       ->group(group);
-  cmd.add_option("--travel-speed", a.travel_speed, "Pen-up speed mm/s (default 60)")->group(group);
-  cmd.add_option("--pen-lift", a.pen_lift, "Seconds per pen lift (default 0.2)")->group(group);
-  cmd.add_option("--gcode-pen-up", a.pen_up, "G-code pen-up command (default 'G0 Z2')")
+  cmd.add_option("--travel-speed", v.travel_mm_per_s, "Pen-up speed mm/s")
+      ->capture_default_str()
       ->group(group);
-  cmd.add_option("--gcode-pen-down", a.pen_down, "G-code pen-down command (default 'G1 Z0 F600')")
+  cmd.add_option("--pen-lift", v.seconds_per_lift, "Seconds per pen lift")
+      ->capture_default_str()
       ->group(group);
-  cmd.add_option("--gcode-feed", a.feed, "G-code drawing feed mm/min (default 1500)")->group(group);
-  cmd.add_option("--gcode-travel-feed", a.travel_feed, "G-code travel feed mm/min (default 3000)")
+  WriteOptions& g = a.gcode;
+  cmd.add_option("--gcode-pen-up", g.gcode_pen_up, "G-code pen-up command")
+      ->capture_default_str()
+      ->group(group);
+  cmd.add_option("--gcode-pen-down", g.gcode_pen_down, "G-code pen-down command")
+      ->capture_default_str()
+      ->group(group);
+  cmd.add_option("--gcode-feed", g.gcode_feed, "G-code drawing feed mm/min")
+      ->capture_default_str()
+      ->group(group);
+  cmd.add_option("--gcode-travel-feed", g.gcode_travel_feed, "G-code travel feed mm/min")
+      ->capture_default_str()
       ->group(group);
 }
 
@@ -43,7 +55,7 @@ PlotOptions plot_options(const PlotArgs& a) {
   if (!a.page.empty()) po.page = parse_page(a.page, a.landscape, a.margin_mm);
   po.width_mm = a.width_mm;
   po.optimize = !a.no_optimize;
-  po.speeds = {a.speed, a.travel_speed, a.pen_lift};
+  po.speeds = a.speeds;
   po.validate();
   return po;
 }
@@ -56,10 +68,10 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   WriteOptions wo;
   wo.width_mm = a.width_mm;
   wo.layer_split_length = a.layer_split_mm;
-  wo.gcode_pen_up = a.pen_up;
-  wo.gcode_pen_down = a.pen_down;
-  wo.gcode_feed = a.feed;
-  wo.gcode_travel_feed = a.travel_feed;
+  wo.gcode_pen_up = a.gcode.gcode_pen_up;
+  wo.gcode_pen_down = a.gcode.gcode_pen_down;
+  wo.gcode_feed = a.gcode.gcode_feed;
+  wo.gcode_travel_feed = a.gcode.gcode_travel_feed;
   wo.validate();
   return wo;
 }

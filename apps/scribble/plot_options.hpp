@@ -14,14 +14,13 @@ namespace scribble::cli {
 struct PlotArgs {
   std::string page;  // empty: no page
   bool landscape = false;
-  double margin_mm = 10.0;
+  double margin_mm = Page{}.margin_mm;
   double width_mm = 0.0;      // without a page: physical width (default 0.25 mm per pixel)
   double pen_width_mm = 0.0;  // > 0: a real pen; the point count is solved for equal ink
   bool no_optimize = false;
   double layer_split_mm = 0.0;  // split strokes into layers of this drawn length
-  double speed = 20.0, travel_speed = 60.0, pen_lift = 0.2;  // plot-time estimate
-  std::string pen_up = "G0 Z2", pen_down = "G1 Z0 F600";
-  double feed = 1500.0, travel_feed = 3000.0;
+  PlotSpeeds speeds;            // plot-time estimate; defaults are the library's
+  WriteOptions gcode;  // G-code pen commands and feeds (only those fields are set from flags)
 };
 
 void add_plot_options(CLI::App& cmd, PlotArgs& args);

@@ -57,8 +57,10 @@ struct StippleResult {
 // (10,000 points on 512^2: ~1.1 s CPU; 100,000 on 2048^2: ~21 s).
 StippleResult stipple(const DensityMap& density, const StippleOptions& options);
 
-// Number of equal-ink dots of diameter `diameter` (pixels) that carry `ink` (pixel^2),
-// at least 1.
+// Equal-ink dots, nominally (no overlaps): n discs of diameter D carry n pi D^2 / 4 of ink.
+// The diameter of `count` dots that carry `ink` (pixel^2) ...
+double dot_diameter_for_count(double ink, double count);
+// ... and the number of dots of diameter `diameter` (pixels) that carry `ink`, at least 1.
 int count_for_dot_diameter(double ink, double diameter);
 
 }  // namespace scribble

@@ -11,6 +11,9 @@ namespace scribble {
 
 enum class Format { kSvg, kEps, kPdf, kPng, kHpgl, kGcode };
 
+// Lower-cased extension of the last component of `path`, without the dot ("" when none).
+std::string extension_of(const std::string& path);
+
 // By extension (.svg .eps .ps .pdf .png .hpgl .plt .gcode .nc, case-insensitive); throws
 // Error(path, ...) otherwise.
 Format format_for_path(const std::string& path);

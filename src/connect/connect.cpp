@@ -11,6 +11,7 @@
 
 #include "geometry/delaunay.hpp"
 #include "geometry/segments.hpp"
+#include "geometry/union_find.hpp"
 #include "scribble/error.hpp"
 
 namespace scribble {
@@ -18,11 +19,6 @@ namespace {
 
 using detail::Segment;
 using detail::Triangulation;
-
-int find_root(std::vector<int>& parent, int v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
 
 std::vector<Segment> mst_segments(const std::vector<Point>& pts, const Triangulation& tri) {
   std::vector<std::pair<int, int>> edges = tri.edges;
@@ -35,13 +31,10 @@ std::vector<Segment> mst_segments(const std::vector<Point>& pts, const Triangula
   // Ties broken by edge index, so the tree is deterministic.
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return len[a] < len[b]; });
-  std::vector<int> parent(pts.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  detail::UnionFind sets(pts.size());
   std::vector<Segment> out;
   for (std::size_t e : order) {
-    const int a = find_root(parent, edges[e].first), b = find_root(parent, edges[e].second);
-    if (a == b) continue;
-    parent[a] = b;
+    if (!sets.unite(edges[e].first, edges[e].second)) continue;
     out.push_back({pts[edges[e].first], pts[edges[e].second]});
   }
   return out;

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "geometry/union_find.hpp"
+
 namespace scribble::detail {
 
 bool clip_segment(Segment& s, const Rect& f) {
@@ -51,19 +53,13 @@ Key snap(const Point& p) {
           static_cast<std::int64_t>(std::llround(p.y * 1e7))};
 }
 
-int find_root(std::vector<int>& parent, int v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-
 // Component id (root) per vertex.
 std::vector<int> components(const SegmentGraph& g) {
-  std::vector<int> parent(g.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (auto [a, b] : g.edges) parent[find_root(parent, a)] = find_root(parent, b);
-  for (std::size_t v = 0; v < parent.size(); ++v)
-    parent[v] = find_root(parent, static_cast<int>(v));
-  return parent;
+  UnionFind sets(g.vertices.size());
+  for (auto [a, b] : g.edges) sets.unite(a, b);
+  std::vector<int> root(g.vertices.size());
+  for (std::size_t v = 0; v < root.size(); ++v) root[v] = sets.find(static_cast<int>(v));
+  return root;
 }
 
 std::vector<int> degrees(const SegmentGraph& g) {

@@ -30,9 +30,8 @@ InkReport apply_equal_ink(Drawing& d, const InkOptions& o) {
   if (!(o.target_ink > 0.0) || (!dots && !(r.length > 0.0)) || (dots && d.dots.empty())) {
     return r;
   }
-  r.nominal_width =
-      dots ? std::sqrt(4.0 * o.target_ink / (std::numbers::pi * static_cast<double>(d.dots.size())))
-           : o.target_ink / r.length;
+  r.nominal_width = dots ? dot_diameter_for_count(o.target_ink, static_cast<double>(d.dots.size()))
+                         : o.target_ink / r.length;
   const double area = d.width * d.height;
   const double target = std::min(o.target_ink, area);
   if (o.fixed_width > 0.0) {

@@ -340,11 +340,17 @@ Format format_for_extension(const std::string& extension, const std::string& wha
   throw Error(what, "unknown output format (use .svg, .eps, .pdf, .png, .hpgl or .gcode)");
 }
 
-Format format_for_path(const std::string& path) {
+std::string extension_of(const std::string& path) {
   const auto dot = path.find_last_of('.');
   const auto slash = path.find_last_of('/');
-  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
-  return format_for_extension(has_ext ? path.substr(dot + 1) : std::string(), path);
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+Format format_for_path(const std::string& path) {
+  return format_for_extension(extension_of(path), path);
 }
 
 namespace detail {

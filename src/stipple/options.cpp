@@ -46,12 +46,15 @@ void StippleOptions::validate() const {
   }
 }
 
+double dot_diameter_for_count(double ink, double count) {
+  return std::sqrt(4.0 * ink / (std::numbers::pi * count));
+}
+
 int count_for_dot_diameter(double ink, double diameter) {
   if (!(diameter > 0.0) || !std::isfinite(diameter)) {
     throw Error("--dot-diameter", "must be a positive number");
   }
-  const double dot_area = std::numbers::pi * diameter * diameter / 4.0;
-  const double n = std::round(ink / dot_area);
+  const double n = std::round(ink / (std::numbers::pi * diameter * diameter / 4.0));
   if (n > static_cast<double>(limits::kMaxPoints)) {
     throw Error("--dot-diameter",
                 "too small: more than " + std::to_string(limits::kMaxPoints) + " dots");
