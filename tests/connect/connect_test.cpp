@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -132,12 +133,36 @@ TEST(ConnectTest, VoronoiCellsAreClosedByTheFrame) {
   for (const auto& [v, k] : degree) EXPECT_GE(k, 2) << v.first << "," << v.second;
 }
 
+// Vertices of the convex hull (Andrew's monotone chain; collinear points on it not counted).
+std::size_t hull_size(std::vector<Point> p) {
+  std::sort(p.begin(), p.end(),
+            [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto cross = [](const Point& o, const Point& a, const Point& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::vector<Point> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // lower hull
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {  // upper hull
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  return k - 1;
+}
+
+// Euler's formula for a triangulation of n points in general position with h on the hull:
+// exactly 3n - 3 - h edges, none missing, none extra.
 TEST(ConnectTest, DelaunayEdgeCountFollowsEuler) {
-  const auto pts = random_points(100, 9, 100.0, 80.0);
-  const auto segs = segments_of(run(Style::kDelaunay, pts));
-  // 3n - 3 - h with 3 <= h <= n: bounds without computing the hull here.
-  EXPECT_LE(segs.size(), 3 * pts.size() - 6);
-  EXPECT_GE(segs.size(), 2 * pts.size() - 3);
+  for (unsigned seed : {9u, 10u, 11u}) {
+    for (int n : {5, 100, 2000}) {
+      const auto pts = random_points(n, seed, 100.0, 80.0);
+      const auto segs = segments_of(run(Style::kDelaunay, pts));
+      EXPECT_EQ(segs.size(), 3 * pts.size() - 3 - hull_size(pts)) << "n " << n;
+    }
+  }
 }
 
 TEST(ConnectTest, DegenerateInputs) {

@@ -150,6 +150,36 @@ TEST(Write, GcodeCoordinatesAreMillimetresWithYUp) {
   EXPECT_NEAR(y, (100 - 10) * 2.0, 1e-3);
 }
 
+// HPGL: 40 plotter units per mm, y up; one PU (pen up) move to each stroke's start, then PD
+// through its vertices, back to the start for a closed stroke.
+TEST(Write, HpglCoordinatesArePlotterUnitsWithYUp) {
+  WriteOptions o;
+  o.width_mm = 200.0;  // 100 units -> 2 mm per unit -> 80 plotter units per unit
+  const Drawing d = square(100);
+  const std::string h = detail::encode_vector(d, Format::kHpgl, o, "x.hpgl");
+  const auto pu = h.find("PU");
+  ASSERT_NE(pu, std::string::npos);
+  std::vector<long> v;
+  for (std::size_t at = pu + 2; at < h.size() && h[at] != '\n';) {
+    char* end = nullptr;
+    const long n = std::strtol(h.c_str() + at, &end, 10);
+    if (end == h.c_str() + at) {
+      ++at;
+      continue;
+    }
+    v.push_back(n);
+    at = static_cast<std::size_t>(end - h.c_str());
+  }
+  const auto& p = d.lines[0].points;
+  ASSERT_EQ(v.size(), 2 * (p.size() + 1));  // PU start; PD the rest and back to the start
+  for (std::size_t i = 0; i <= p.size(); ++i) {
+    const Point& q = p[i % p.size()];
+    const std::size_t k = 2 * i;
+    EXPECT_EQ(v[k], std::lround(q.x * 80.0)) << i;
+    EXPECT_EQ(v[k + 1], std::lround((100 - q.y) * 80.0)) << i;
+  }
+}
+
 // The paper's appendix EPS (--bbox): drawing units, y down like the point files; the picture
 // must come out upright, so a point near the top of the image lands near the top of the box.
 TEST(Write, AppendixEpsIsUpright) {
