@@ -31,10 +31,7 @@ class IoTest : public ::testing::Test {
     return run_scribble(args, dir_, prefix);
   }
   void expect_error(const Result& r, const std::string& needle) const {
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_EQ(r.err.rfind("scribble: ", 0), 0u) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    scribble::test::expect_one_line_error(r, needle);
   }
   std::string dir_;
 };

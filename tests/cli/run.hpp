@@ -1,8 +1,10 @@
 // Running the scribble binary from the CLI tests.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -36,6 +38,14 @@ inline Result run_scribble(const std::string& args, const std::string& dir,
   r.out = slurp_file(out);
   r.err = slurp_file(err);
   return r;
+}
+
+// The error conventions: exit code 2, one line "scribble: <what>: <why>" naming `needle`.
+inline void expect_one_line_error(const Result& r, const std::string& needle) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("scribble: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
 }
 
 }  // namespace scribble::test

@@ -67,17 +67,22 @@ TEST(Tsplib, OptimalTourOfARotatedGridHasTheKnownLength) {
   EXPECT_EQ(tour_length(p, tour), g.optimum);
 }
 
-TEST(Tsplib, SolverIsCloseToTheOptimumOfARotatedGrid) {
-  const auto g = test::grid_instance(40, 60, 100, 17.0);
-  const auto p = parse_tsplib(g.tsplib, "grid.tsp");
+// 5000 kicks under the file's own distance: the reported length is the tour's, and it is
+// within 2 % of the optimum.
+void expect_within_two_percent(const TsplibProblem& p, std::int64_t optimum) {
   TourOptions o;
   o.max_kicks = 5000;
   o.time_limit = 100.0;
   const TourResult r = solve_tsplib(p, o);
   const auto len = tour_length(p, r.order);
   EXPECT_EQ(static_cast<double>(len), r.length);
-  EXPECT_GE(len, g.optimum);
-  EXPECT_LT(static_cast<double>(len), 1.02 * static_cast<double>(g.optimum));
+  EXPECT_GE(len, optimum);
+  EXPECT_LT(static_cast<double>(len), 1.02 * static_cast<double>(optimum));
+}
+
+TEST(Tsplib, SolverIsCloseToTheOptimumOfARotatedGrid) {
+  const auto g = test::grid_instance(40, 60, 100, 17.0);
+  expect_within_two_percent(parse_tsplib(g.tsplib, "grid.tsp"), g.optimum);
 }
 
 TEST(Tsplib, OptimalTourOfPr2392HasTheKnownLength) {
@@ -93,15 +98,7 @@ TEST(Tsplib, OptimalTourOfPr2392HasTheKnownLength) {
 TEST(Tsplib, SolverIsCloseToTheOptimumOfPr2392) {
   const std::string tsp = test::shared_path("data/pr2392.tsp");
   SCRIBBLE_SKIP_WITHOUT_SHARED(tsp);
-  const auto p = read_tsplib(tsp);
-  TourOptions o;
-  o.max_kicks = 5000;
-  o.time_limit = 100.0;
-  const TourResult r = solve_tsplib(p, o);
-  const auto len = tour_length(p, r.order);
-  EXPECT_EQ(static_cast<double>(len), r.length);
-  EXPECT_GE(len, 378032);
-  EXPECT_LT(static_cast<double>(len), 1.02 * 378032);
+  expect_within_two_percent(read_tsplib(tsp), 378032);
 }
 
 // Coordinates near +-1e308 are numbers, but no 64-bit tour length can hold their distances.
