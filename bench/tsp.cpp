@@ -1,7 +1,8 @@
 // Tour solver benchmark: % above the optimum and wall time on TSPLIB instances
 // (../shared/data/*.tsp, optima in optima.tsv) at several time budgets, plus random uniform and
 // clustered instances (no known optimum: uniform is compared with the Beardwood-Halton-Hammersley
-// estimate 0.7124 sqrt(n A), clustered with the tour after construction + Or-opt).
+// estimate 0.7124 sqrt(n A), clustered with the tour after construction + the first local
+// search).
 //
 //   bench_tsp [--budgets 0.1,1,10] [--only NAME] [--random N] [--seed S] [--kicks K]
 //             [--no-tsplib]
@@ -144,7 +145,7 @@ int main(int argc, char** argv) {
         const double ref = kind == 0 ? bhh : r.initial_length;
         std::printf("| %s | %d | %g | %.0f | %.2f%s | %.2f | %.2f | %lld |\n",
                     kind == 0 ? "uniform" : "clustered", random_n, budget, r.length,
-                    100.0 * (r.length / ref - 1.0), kind == 0 ? " (vs BHH)" : " (vs Or-opt)",
+                    100.0 * (r.length / ref - 1.0), kind == 0 ? " (vs BHH)" : " (vs initial)",
                     r.seconds, cpu, static_cast<long long>(r.kicks));
         std::fflush(stdout);
       }

@@ -1,6 +1,6 @@
 // Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree), greedy
-// edge matching, Or-opt local search (sequential 3-opt + backtracking Lin-Kernighan step) with
-// don't-look bits, then chained local search (Martin, Otto & Felten 1991; Applegate, Cook &
+// edge matching, 3-opt + Lin-Kernighan local search (sequential 3-opt + backtracking LK step)
+// with don't-look bits, then chained local search (Martin, Otto & Felten 1991; Applegate, Cook &
 // Rohe 2003): 2n cheap double-bridge kicks (alternately segment-local and neighbour-local,
 // repaired by 3-opt + a breadth-1 LK continuation), then segment kicks repaired by the full LK
 // step (one-sided for the first 6n), until the time budget or the kick count runs out; a final
@@ -15,9 +15,9 @@
 #include "scribble/tsp.hpp"
 #include "tsp/construct.hpp"
 #include "tsp/exact.hpp"
+#include "tsp/lin_kernighan.hpp"
 #include "tsp/metric.hpp"
 #include "tsp/neighbors.hpp"
-#include "tsp/or_opt.hpp"
 
 namespace scribble {
 
@@ -156,7 +156,7 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
 
     const int max_probe = static_cast<int>(
         std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
-    detail::OrOpt search(dl, order, nbr, k, eps, max_probe);
+    detail::LinKernighan search(dl, order, nbr, k, eps, max_probe);
     search.set_kick_cities(std::move(inverse));
     search.push_all();
     search.set_search(true, kInitBreadth[0], kInitBreadth[1]);

@@ -11,9 +11,9 @@
 #include "tsp/array_tour.hpp"
 #include "tsp/construct.hpp"
 #include "tsp/exact.hpp"
+#include "tsp/lin_kernighan.hpp"
 #include "tsp/metric.hpp"
 #include "tsp/neighbors.hpp"
-#include "tsp/or_opt.hpp"
 
 namespace scribble::detail {
 namespace {
@@ -121,23 +121,23 @@ TEST(Uncross, RemovesEveryCrossingOfAGreedyTour) {
   }
 }
 
-TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
+TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
   for (const bool integral : {false, true}) {
     const auto p = clustered_points(1500, 6);
     const Metric d(integral ? MetricKind::euc_2d : MetricKind::euclid, p);
     const auto nbr = quadrant_neighbors(p, 10, 2);
     const auto start = greedy_tour(p, d, nbr, 10);
     const double eps = integral ? 0.5 : 1e-7;
-    OrOpt cheap(d, start, nbr, 10, eps, 1500);
+    LinKernighan cheap(d, start, nbr, 10, eps, 1500);
     cheap.set_search(false);
     cheap.push_all();
     cheap.run([](std::size_t) {});
-    OrOpt lk(d, start, nbr, 10, eps, 1500);
+    LinKernighan lk(d, start, nbr, 10, eps, 1500);
     lk.set_search(true, 5, 3);
     lk.push_all();
     lk.run([](std::size_t) {});
     // The one-sided LK step (t2 = next(t1) only) still follows a 3-opt search of both sides.
-    OrOpt one_sided(d, start, nbr, 10, eps, 1500);
+    LinKernighan one_sided(d, start, nbr, 10, eps, 1500);
     one_sided.set_search(true, 5, 3, false);
     one_sided.push_all();
     one_sided.run([](std::size_t) {});
@@ -148,7 +148,7 @@ TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
     // All are local optima: no improving 2-opt move is left that the gain criterion admits
     // (remove (a, succ a) and (c, succ c) for a candidate c of a with d(a, succ a) > d(a, c),
     // succ = next or prev).
-    for (const OrOpt* search : {&cheap, &lk, &one_sided}) {
+    for (const LinKernighan* search : {&cheap, &lk, &one_sided}) {
       const std::vector<int> order = search->order();
       const int m = static_cast<int>(order.size());
       std::vector<int> next(order.size()), prev(order.size());
@@ -170,7 +170,7 @@ TEST(OrOpt, LkSearchIsTwoOptimalAndKeepsItsLength) {
       }
       EXPECT_EQ(improving, 0);
     }
-    for (OrOpt* search : {&lk, &one_sided}) {
+    for (LinKernighan* search : {&lk, &one_sided}) {
       Rng rng(3);
       int kept = 0;
       for (int i = 0; i < 300; ++i) {

@@ -154,7 +154,7 @@ TEST(Tour, NoSelfIntersections) {
 TEST(Tour, QualityOnUniformPoints) {
   // Beardwood-Halton-Hammersley: an optimal tour of n uniform points in area A is about
   // 0.7124 sqrt(n A), plus a boundary term that is a few % at n = 2000. Greedy alone is ~20%
-  // above; Or-opt with kicks should be within ~8% of the asymptotic value.
+  // above; 3-opt + LK with kicks should be within ~8% of the asymptotic value.
   const int n = 2000;
   const auto p = random_points(n, 21);
   // 2n cheap kicks, then LK-repaired ones.

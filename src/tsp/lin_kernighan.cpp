@@ -1,16 +1,16 @@
-// Or-opt local search (Or 1976; the "Or-3opt" of Bentley 1992) generalised to every
-// sequential 3-opt move, i.e. Lin & Kernighan (1973) to depth 3 with full breadth: for each
-// dirty city t1 and both tour neighbours t2, t3 ranges over the neighbours of t2 with positive
-// partial gain, t4 over both tour neighbours of t3, t5 over the neighbours of t4, t6 over the
-// valid tour neighbours of t5. The best closing gain is applied. Failing that, either a
-// Lin-Kernighan step with tentative flips (standard and Mak & Morton 1993 moves, breadth at the
-// first two levels with backtracking, depth 50 -- the scheme of Applegate, Bixby, Chvatal &
-// Cook's linkern) or, cheaper, the breadth-1 extension of the best open two-flip state.
-// Don't-look bits (Bentley 1992) as a queue of dirty cities. Kicks (Martin, Otto & Felten
-// 1991; Applegate, Cook & Rohe 2003, "Chained Lin-Kernighan for large TSPs"): segment-local
-// and neighbour-local double bridges, repaired locally from their 8 endpoints and rolled back
-// (flip log) unless the tour got shorter.
-#include "tsp/or_opt.hpp"
+// 3-opt + Lin-Kernighan local search. Its base is Or-opt (Or 1976; the "Or-3opt" of Bentley
+// 1992) generalised to every sequential 3-opt move, i.e. Lin & Kernighan (1973) to depth 3 with
+// full breadth: for each dirty city t1 and both tour neighbours t2, t3 ranges over the
+// neighbours of t2 with positive partial gain, t4 over both tour neighbours of t3, t5 over the
+// neighbours of t4, t6 over the valid tour neighbours of t5. The best closing gain is applied.
+// Failing that, either a Lin-Kernighan step with tentative flips (standard and Mak & Morton
+// 1993 moves, breadth at the first two levels with backtracking, depth 50 -- the scheme of
+// Applegate, Bixby, Chvatal & Cook's linkern) or, cheaper, the breadth-1 extension of the best
+// open two-flip state. Don't-look bits (Bentley 1992) as a queue of dirty cities. Kicks (Martin,
+// Otto & Felten 1991; Applegate, Cook & Rohe 2003, "Chained Lin-Kernighan for large TSPs"):
+// segment-local and neighbour-local double bridges, repaired locally from their 8 endpoints and
+// rolled back (flip log) unless the tour got shorter.
+#include "tsp/lin_kernighan.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -22,8 +22,8 @@ constexpr int kWalkFallbackSegment = 50;
 constexpr int kLkMaxDepth = 50;
 }  // namespace
 
-OrOpt::OrOpt(const Metric& d, const std::vector<int>& order, const std::vector<int>& nbr, int k,
-             double eps, int max_probe)
+LinKernighan::LinKernighan(const Metric& d, const std::vector<int>& order,
+                           const std::vector<int>& nbr, int k, double eps, int max_probe)
     : d_(d),
       tour_(order),
       nbr_(nbr),
@@ -39,11 +39,11 @@ OrOpt::OrOpt(const Metric& d, const std::vector<int>& order, const std::vector<i
   }
 }
 
-void OrOpt::push_all() {
+void LinKernighan::push_all() {
   for (int i = 0; i < tour_.size(); ++i) push(tour_.at(i));
 }
 
-void OrOpt::search(int t1, bool fwd, Move& best, Move& open) const {
+void LinKernighan::search(int t1, bool fwd, Move& best, Move& open) const {
   const int t2 = nx(fwd, t1);
   const double d12 = d_(t1, t2);
   const int* n2 = nbr_.data() + static_cast<std::size_t>(t2) * k_;
@@ -96,7 +96,7 @@ void OrOpt::search(int t1, bool fwd, Move& best, Move& open) const {
   }
 }
 
-void OrOpt::apply(const Move& m) {
+void LinKernighan::apply(const Move& m) {
   const int t2 = m.t[1], t3 = m.t[2], t4 = m.t[3], t5 = m.t[4], t6 = m.t[5];
   switch (m.type) {
     case 1:
@@ -121,7 +121,7 @@ void OrOpt::apply(const Move& m) {
   length_ -= m.gain;
 }
 
-bool OrOpt::improve(int t1) {
+bool LinKernighan::improve(int t1) {
   Move best, open;
   best.gain = eps_;
   search(t1, true, best, open);
@@ -136,7 +136,7 @@ bool OrOpt::improve(int t1) {
   return true;
 }
 
-bool OrOpt::deepen(const Move& open) {
+bool LinKernighan::deepen(const Move& open) {
   constexpr int kMaxDepth = 50;
   const bool fwd = open.fwd;
   const int t1 = open.t[0];
@@ -210,7 +210,7 @@ bool OrOpt::deepen(const Move& open) {
   return true;
 }
 
-void OrOpt::keep_chain(std::size_t flips, double gain) {
+void LinKernighan::keep_chain(std::size_t flips, double gain) {
   while (chain_.size() > flips) {
     tour_.reverse(chain_.back().second, chain_.back().first);
     chain_.pop_back();
@@ -220,7 +220,7 @@ void OrOpt::keep_chain(std::size_t flips, double gain) {
   length_ -= gain;
 }
 
-void OrOpt::clear_added() {
+void LinKernighan::clear_added() {
   for (const auto& [u, v] : lk_added_) {
     --added_deg_[u];
     --added_deg_[v];
@@ -228,7 +228,7 @@ void OrOpt::clear_added() {
   lk_added_.clear();
 }
 
-bool OrOpt::lk(int t1) {
+bool LinKernighan::lk(int t1) {
   for (int dir = 0; dir < (lk_both_sides_ ? 2 : 1); ++dir) {
     lk_fwd_ = dir == 0;
     lk_base_ = t1;
@@ -249,7 +249,7 @@ bool OrOpt::lk(int t1) {
   return false;
 }
 
-bool OrOpt::lk_step(int level, double gain) {
+bool LinKernighan::lk_step(int level, double gain) {
   struct Cand {
     int t, s;
     bool mm;
@@ -364,7 +364,7 @@ bool OrOpt::lk_step(int level, double gain) {
   return false;
 }
 
-bool OrOpt::kick(Rng& rng, int max_segment) {
+bool LinKernighan::kick(Rng& rng, int max_segment) {
   const int n = tour_.size();
   const int span = std::min(max_segment, (n - 2) / 3);
   if (span < 1) return false;
@@ -374,7 +374,7 @@ bool OrOpt::kick(Rng& rng, int max_segment) {
   return double_bridge(at(0), at(l1), at(l1 + l2), at(l1 + l2 + l3));
 }
 
-bool OrOpt::walk_kick(Rng& rng, int steps) {
+bool LinKernighan::walk_kick(Rng& rng, int steps) {
   const int n = tour_.size();
   if (n < 8) return false;
   int c[4];
@@ -416,7 +416,7 @@ bool OrOpt::walk_kick(Rng& rng, int steps) {
   return double_bridge(c[keep], c[(keep + 1) % 4], c[(keep + 2) % 4], c[(keep + 3) % 4]);
 }
 
-bool OrOpt::double_bridge(int a, int b2, int c2, int d2) {
+bool LinKernighan::double_bridge(int a, int b2, int c2, int d2) {
   const int b1 = tour_.next(a), c1 = tour_.next(b2), d1 = tour_.next(c2), e = tour_.next(d2);
   const double before = length_;
   const double delta = d_(a, d1) + d_(d2, c1) + d_(c2, b1) + d_(b2, e) - d_(a, b1) - d_(b2, c1) -

@@ -1,7 +1,7 @@
-// Or-opt local search: sequential 3-opt moves (LK to depth 3, which include 2-opt and
+// The local-search engine: sequential 3-opt moves (LK to depth 3, which include 2-opt and
 // Or-opt segment moves) plus a backtracking Lin-Kernighan step (or a cheap breadth-1 LK
 // continuation), over neighbour lists with don't-look bits; double-bridge kicks with local
-// repair and rollback.
+// repair and rollback (chained Lin-Kernighan).
 #pragma once
 
 #include <cstdint>
@@ -30,13 +30,14 @@ class Rng {
   std::uint64_t s_;
 };
 
-class OrOpt {
+// 3-opt + Lin-Kernighan local search on an array tour, with the kicks of chained LK.
+class LinKernighan {
  public:
   // `nbr`: n*k neighbour lists sorted by `d`, -1 padded. `eps`: smallest gain that counts.
   // `max_probe`: longest tentative reversal (in swaps) the LK continuation may make; the array
   // costs O(n) per reversal, so large instances probe only near moves.
-  OrOpt(const Metric& d, const std::vector<int>& order, const std::vector<int>& nbr, int k,
-        double eps, int max_probe);
+  LinKernighan(const Metric& d, const std::vector<int>& order, const std::vector<int>& nbr, int k,
+               double eps, int max_probe);
 
   // Marks every city dirty (in tour order).
   void push_all();
