@@ -18,6 +18,7 @@
 #include "tsp/lin_kernighan.hpp"
 #include "tsp/metric.hpp"
 #include "tsp/neighbors.hpp"
+#include "tsp/uncross.hpp"
 
 namespace scribble {
 

@@ -14,6 +14,7 @@
 #include "tsp/lin_kernighan.hpp"
 #include "tsp/metric.hpp"
 #include "tsp/neighbors.hpp"
+#include "tsp/uncross.hpp"
 
 namespace scribble::detail {
 namespace {
