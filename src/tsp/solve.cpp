@@ -6,10 +6,16 @@
 // step (one-sided for the first 6n), until the time budget or the kick count runs out; a final
 // pass removes any crossing.
 // Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
+// Layout: solve() validates, merges duplicates and picks the solver; the heuristic one,
+// chained_lin_kernighan(), is its named steps (candidate_lists, greedy_tour,
+// first_local_search, kick_schedule), so another solver can be added beside it.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <utility>
+#include <vector>
 
 #include "scribble/error.hpp"
 #include "scribble/tsp.hpp"
@@ -100,6 +106,165 @@ void sort_rows(std::vector<int>& nbr, int k, const Metric& d) {
   }
 }
 
+// ---- The steps of the chained Lin-Kernighan solver -------------------------------------
+
+// Step 1, candidates: neighbour lists, n rows of k cities sorted by the metric (-1 padded).
+struct Candidates {
+  std::vector<int> nbr;
+  int k = 0;
+};
+
+Candidates candidate_lists(const std::vector<Point>& points, const Metric& d) {
+  const int n = static_cast<int>(points.size());
+  Candidates c;
+  c.k = std::min(kNeighbors, n - 1);
+  c.nbr = detail::quadrant_neighbors(points, c.k, std::min(kPerQuadrant, c.k / 4));
+  if (d.kind() != MetricKind::euclid) sort_rows(c.nbr, c.k, d);
+  return c;
+}
+
+// The smallest gain that counts as an improvement: half a unit for integer distances, else a
+// tiny fraction of the instance's extent.
+double smallest_gain(const std::vector<Point>& points, const Metric& d) {
+  double extent = 0.0;
+  for (const Point& p : points) {
+    extent = std::max({extent, std::fabs(p.x - points[0].x), std::fabs(p.y - points[0].y)});
+  }
+  return d.integral() ? 0.5 : 1e-10 * extent;
+}
+
+// The cities renumbered in tour order: city i of the renumbered instance is label[i].
+struct Renumbering {
+  std::vector<int> label;    // new -> old
+  std::vector<int> inverse;  // old -> new
+  std::vector<Point> points;
+};
+
+// Renumbers the cities in `order` (city i becomes order[i]) and rewrites the candidate rows
+// to match: tour neighbours then have nearby numbers, so reversals, position look-ups,
+// coordinates and neighbour rows touch nearby memory (a few per cent faster at 10^4 cities).
+Renumbering renumber(const std::vector<Point>& points, const std::vector<int>& order,
+                     Candidates& candidates) {
+  const int n = static_cast<int>(points.size());
+  const int k = candidates.k;
+  Renumbering r;
+  r.label = order;
+  r.inverse.resize(static_cast<std::size_t>(n));
+  r.points.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) r.inverse[r.label[i]] = i;
+  std::vector<int> nbr2(candidates.nbr.size());
+  for (int i = 0; i < n; ++i) {
+    r.points[i] = points[r.label[i]];
+    const int* row = candidates.nbr.data() + static_cast<std::size_t>(r.label[i]) * k;
+    int* out = nbr2.data() + static_cast<std::size_t>(i) * k;
+    for (int s = 0; s < k; ++s) out[s] = row[s] < 0 ? -1 : r.inverse[row[s]];
+  }
+  candidates.nbr.swap(nbr2);
+  return r;
+}
+
+// Step 3, first local search: every city dirty, the LK step with breadth kInitBreadth, until
+// no city has an improving move. Reports progress 0.1..0.2; returns the tour length.
+double first_local_search(detail::LinKernighan& search, int n, const ProgressCallback& progress) {
+  search.push_all();
+  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
+  double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
+  search.run([&](std::size_t queued) {
+    const double done = 1.0 - static_cast<double>(queued) / n;
+    shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
+    report_progress(progress, "tour", shown);
+  });
+  return search.length();
+}
+
+// Step 4, the kick schedule: first kCheapKicksPerCity * n kicks of the old, cheap kind
+// (alternately segment-local and neighbour-local, repaired by 3-opt + the breadth-1
+// continuation) -- tens of thousands per second, the best use of short budgets -- then segment
+// kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
+// cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
+// step. Stops after options.max_kicks kicks (unless < 0) or when the time since `start` exceeds
+// options.time_limit; reports progress 0.2..1. Returns the kicks made.
+std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
+                           std::chrono::steady_clock::time_point start) {
+  const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
+  const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
+  const int lk_segment = static_cast<int>(std::clamp(
+      kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
+  search.set_search(false);
+
+  detail::Rng rng(options.seed);
+  std::int64_t kicks = 0;
+  while (options.max_kicks < 0 || kicks < options.max_kicks) {
+    const double elapsed = seconds_since(start);
+    if (elapsed >= options.time_limit) break;
+    if ((kicks & 255) == 0) {
+      double f = options.time_limit > 0.0 ? elapsed / options.time_limit : 1.0;
+      if (options.max_kicks > 0) {
+        f = std::max(f, static_cast<double>(kicks) / static_cast<double>(options.max_kicks));
+      }
+      report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
+    }
+    if (kicks < cheap_kicks) {
+      // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
+      // tour-distant parts that are close in the plane.
+      if (kicks % 2 == 1) {
+        search.walk_kick(rng, kWalkSteps);
+      } else {
+        search.kick(rng, kKickSegment);
+      }
+    } else {
+      if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) {
+        const bool both_sides = kicks >= cheap_kicks + one_sided_kicks;
+        search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
+      }
+      search.kick(rng, lk_segment);
+    }
+    ++kicks;
+  }
+  return kicks;
+}
+
+// The heuristic solver, for more than kExactMaxCities distinct points: candidates ->
+// greedy construction (step 2) -> first local search -> kick schedule, on the cities
+// renumbered in greedy-tour order (mapped back at the end), then the uncrossing pass
+// (Euclidean only). Sets result.initial_length and result.kicks; returns the city order.
+std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const Metric& d,
+                                       const TourOptions& options,
+                                       std::chrono::steady_clock::time_point start,
+                                       TourResult& result) {
+  const int n = static_cast<int>(points.size());
+  Candidates candidates = candidate_lists(points, d);
+  report_progress(options.progress, "tour", 0.05);
+  const std::vector<int> greedy = detail::greedy_tour(points, d, candidates.nbr, candidates.k);
+  report_progress(options.progress, "tour", 0.1);
+
+  Renumbering r = renumber(points, greedy, candidates);
+  const Metric dl(d.kind(), r.points);
+  std::vector<int> identity(static_cast<std::size_t>(n));
+  std::iota(identity.begin(), identity.end(), 0);
+  const int max_probe = static_cast<int>(
+      std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
+  detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, smallest_gain(points, d),
+                              max_probe);
+  // Kicks draw their cities in the original numbering, so tours do not depend on it.
+  search.set_kick_cities(std::move(r.inverse));
+  result.initial_length = first_local_search(search, n, options.progress);
+  result.kicks = kick_schedule(search, n, options, start);
+
+  std::vector<int> order = search.order();
+  for (int& c : order) c = r.label[c];
+  if (d.kind() == MetricKind::euclid) {
+    detail::ArrayTour tour(order);
+    detail::uncross(points, tour);
+    order = tour.order();
+  }
+  return order;
+}
+
+// ---- The solver --------------------------------------------------------------------------
+
+// Validates, merges duplicate points, solves the distinct ones (exactly up to
+// kExactMaxCities, else by chained_lin_kernighan) and visits each duplicate after its first.
 TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   options.validate();
@@ -122,101 +287,7 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
     order = detail::exact_tour(n, d);
     result.initial_length = detail::closed_length(d, order);
   } else {
-    const int k = std::min(kNeighbors, n - 1);
-    std::vector<int> nbr = detail::quadrant_neighbors(points, k, std::min(kPerQuadrant, k / 4));
-    if (kind != MetricKind::euclid) sort_rows(nbr, k, d);
-    report_progress(options.progress, "tour", 0.05);
-    order = detail::greedy_tour(points, d, nbr, k);
-    report_progress(options.progress, "tour", 0.1);
-
-    double extent = 0.0;
-    for (const Point& p : points) {
-      extent = std::max({extent, std::fabs(p.x - points[0].x), std::fabs(p.y - points[0].y)});
-    }
-    const double eps = d.integral() ? 0.5 : 1e-10 * extent;
-
-    // Renumber the cities in greedy-tour order (city i is order[i]): tour neighbours then have
-    // nearby numbers, so reversals, position look-ups, coordinates and neighbour rows touch
-    // nearby memory (a few per cent faster at 10^4 cities). Mapped back at the end.
-    const std::vector<int> label = order;
-    std::vector<int> inverse(static_cast<std::size_t>(n));
-    std::vector<Point> relabelled(static_cast<std::size_t>(n));
-    {
-      for (int i = 0; i < n; ++i) inverse[label[i]] = i;
-      std::vector<int> nbr2(nbr.size());
-      for (int i = 0; i < n; ++i) {
-        relabelled[i] = points[label[i]];
-        const int* row = nbr.data() + static_cast<std::size_t>(label[i]) * k;
-        int* out = nbr2.data() + static_cast<std::size_t>(i) * k;
-        for (int s = 0; s < k; ++s) out[s] = row[s] < 0 ? -1 : inverse[row[s]];
-      }
-      nbr.swap(nbr2);
-      std::iota(order.begin(), order.end(), 0);
-    }
-    const Metric dl(kind, relabelled);
-
-    const int max_probe = static_cast<int>(
-        std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
-    detail::LinKernighan search(dl, order, nbr, k, eps, max_probe);
-    search.set_kick_cities(std::move(inverse));
-    search.push_all();
-    search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
-    double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
-    search.run([&](std::size_t queued) {
-      const double done = 1.0 - static_cast<double>(queued) / n;
-      shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
-      report_progress(options.progress, "tour", shown);
-    });
-    result.initial_length = search.length();
-
-    // Kicks: first kCheapKicksPerCity * n of the old, cheap kind (alternately segment-local and
-    // neighbour-local, repaired by 3-opt + the breadth-1 continuation) -- tens of thousands per
-    // second, the best use of short budgets -- then segment kicks repaired by the backtracking
-    // LK step, ~20x dearer each but far more effective once the cheap ones stagnate; the first
-    // kOneSidedKicksPerCity * n of those with the cheaper one-sided step.
-    const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
-    const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
-    const int lk_segment = static_cast<int>(std::clamp(
-        kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
-    search.set_search(false);
-
-    detail::Rng rng(options.seed);
-    std::int64_t kicks = 0;
-    while (options.max_kicks < 0 || kicks < options.max_kicks) {
-      const double elapsed = seconds_since(start);
-      if (elapsed >= options.time_limit) break;
-      if ((kicks & 255) == 0) {
-        double f = options.time_limit > 0.0 ? elapsed / options.time_limit : 1.0;
-        if (options.max_kicks > 0) {
-          f = std::max(f, static_cast<double>(kicks) / static_cast<double>(options.max_kicks));
-        }
-        report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
-      }
-      if (kicks < cheap_kicks) {
-        // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
-        // tour-distant parts that are close in the plane.
-        if (kicks % 2 == 1) {
-          search.walk_kick(rng, kWalkSteps);
-        } else {
-          search.kick(rng, kKickSegment);
-        }
-      } else {
-        if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) {
-          const bool both_sides = kicks >= cheap_kicks + one_sided_kicks;
-          search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
-        }
-        search.kick(rng, lk_segment);
-      }
-      ++kicks;
-    }
-    result.kicks = kicks;
-    order = search.order();
-    for (int& c : order) c = label[c];
-    if (kind == MetricKind::euclid) {
-      detail::ArrayTour tour(order);
-      detail::uncross(points, tour);
-      order = tour.order();
-    }
+    order = chained_lin_kernighan(points, d, options, start, result);
   }
 
   result.order.reserve(all.size());
