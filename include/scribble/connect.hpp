@@ -16,10 +16,9 @@ namespace scribble {
 struct ConnectOptions {
   Style style = Style::kTsp;
   // For Style::kTsp. Unless tour.max_kicks is set (>= 0), the solver makes
-  // kicks_per_point * n kicks, so the tour does not depend on the machine's speed;
+  // tour.kicks_per_point * n kicks, so the tour does not depend on the machine's speed;
   // tour.time_limit is then only a cap.
-  TourOptions tour = capped_tour(30.0);
-  double kicks_per_point = 2.0;
+  TourOptions tour = capped_tour(30.0, 2.0);
   ProgressCallback progress;
 };
 

@@ -41,9 +41,8 @@ struct RenderOptions {
   std::optional<bool> preprocess;  // default: on for line styles, off for stipples
   ToneOptions tone;
   StippleOptions stipple;  // its count is overridden by `count`
-  TourOptions tour =
-      capped_tour(30.0);  // see ConnectOptions: kicks_per_point * n kicks, time as a cap
-  double kicks_per_point = 2.0;
+  // The tsp style's (ConnectOptions): kicks_per_point * n kicks, time as a cap.
+  TourOptions tour = ConnectOptions().tour;
   double line_width = 0.0;  // > 0 fixes the width (pixels) instead of equal ink
   // > 0: a pen of this width (pixels) is given, so the point count is solved instead: `count`
   // is the first guess, and measured coverage(n) = sum(d) is solved by secant steps on

@@ -18,19 +18,26 @@ struct TourOptions {
   // search always run to completion (a few seconds at 1M cities); the kick phase stops when the
   // budget is spent or after `max_kicks` kicks, whichever comes first.
   double time_limit = 1.0;
-  // Kicks (perturbation + local re-optimisation) of the improvement phase; -1 = no limit (stop
-  // at time_limit only). The tour is a pure function of (points, seed, kicks done): pass a
-  // max_kicks and a generous time_limit for results that do not depend on the machine.
+  // Kicks (perturbation + local re-optimisation) of the improvement phase; -1 = as many as
+  // kicks_per_point gives, or no limit (stop at time_limit only) when that is 0. The tour is a
+  // pure function of (points, seed, kicks done): pass a max_kicks and a generous time_limit for
+  // results that do not depend on the machine.
   std::int64_t max_kicks = -1;
+  // Used when max_kicks is -1 and this is > 0: the solve makes kicks_per_point * n kicks (n =
+  // points.size(), duplicates included), so the tour does not depend on the machine's speed and
+  // time_limit is only a cap. In [0, 1e6]; 0 = no count from the points.
+  double kicks_per_point = 0.0;
   std::uint64_t seed = 1;
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;
 };
 
-// Default options with a different time limit (for option structs that embed TourOptions).
-inline TourOptions capped_tour(double seconds) {
+// Default options with a different time limit and kicks per point (for option structs that
+// embed TourOptions).
+inline TourOptions capped_tour(double seconds, double kicks_per_point = 0.0) {
   TourOptions t;
   t.time_limit = seconds;
+  t.kicks_per_point = kicks_per_point;
   return t;
 }
 

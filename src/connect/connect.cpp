@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numeric>
 
 #include "geometry/delaunay.hpp"
@@ -168,12 +167,7 @@ Drawing connect(const std::vector<Point>& points, double width, double height,
   }
   if (style == Style::kTsp) {
     if (points.size() >= 2) {
-      TourOptions tour_options = options.tour;
-      if (tour_options.max_kicks < 0 && options.kicks_per_point > 0) {
-        tour_options.max_kicks =
-            static_cast<std::int64_t>(options.kicks_per_point * static_cast<double>(points.size()));
-      }
-      const std::vector<int> order = solve_tour(points, tour_options);
+      const std::vector<int> order = solve_tour(points, options.tour);
       Polyline tour;
       tour.points.reserve(order.size());
       for (int i : order) tour.points.push_back(points[i]);

@@ -267,7 +267,6 @@ RenderResult render_once(const Image& image, const DensityMap& dark, const Densi
     ConnectOptions co;
     co.style = options.style;
     co.tour = options.tour;
-    co.kicks_per_point = options.kicks_per_point;
     co.tour.progress = options.progress;
     co.progress = options.progress;
     result.drawing = connect(result.stipples.points, image.width, image.height, co);

@@ -10,6 +10,9 @@ void TourOptions::validate() const {
     throw Error("--time", "must be a number of seconds in [0, 1e6]");
   }
   if (max_kicks < -1) throw Error("--kicks", "must be -1 (no limit) or a count >= 0");
+  if (!(kicks_per_point >= 0.0) || kicks_per_point > 1e6) {
+    throw Error("kicks_per_point", "must be a number in [0, 1e6]");
+  }
 }
 
 }  // namespace scribble

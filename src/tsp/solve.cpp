@@ -182,10 +182,10 @@ double first_local_search(detail::LinKernighan& search, int n, const ProgressCal
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
-// step. Stops after options.max_kicks kicks (unless < 0) or when the time since `start` exceeds
+// step. Stops after `max_kicks` kicks (unless < 0) or when the time since `start` exceeds
 // options.time_limit; reports progress 0.2..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
-                           std::chrono::steady_clock::time_point start) {
+                           std::int64_t max_kicks, std::chrono::steady_clock::time_point start) {
   const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
@@ -194,13 +194,13 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
 
   detail::Rng rng(options.seed);
   std::int64_t kicks = 0;
-  while (options.max_kicks < 0 || kicks < options.max_kicks) {
+  while (max_kicks < 0 || kicks < max_kicks) {
     const double elapsed = seconds_since(start);
     if (elapsed >= options.time_limit) break;
     if ((kicks & 255) == 0) {
       double f = options.time_limit > 0.0 ? elapsed / options.time_limit : 1.0;
-      if (options.max_kicks > 0) {
-        f = std::max(f, static_cast<double>(kicks) / static_cast<double>(options.max_kicks));
+      if (max_kicks > 0) {
+        f = std::max(f, static_cast<double>(kicks) / static_cast<double>(max_kicks));
       }
       report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
     }
@@ -227,9 +227,10 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
 // The heuristic solver, for more than kExactMaxCities distinct points: candidates ->
 // greedy construction (step 2) -> first local search -> kick schedule, on the cities
 // renumbered in greedy-tour order (mapped back at the end), then the uncrossing pass
-// (Euclidean only). Sets result.initial_length and result.kicks; returns the city order.
+// (Euclidean only), with at most `max_kicks` kicks (< 0: no limit). Sets result.initial_length
+// and result.kicks; returns the city order.
 std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const Metric& d,
-                                       const TourOptions& options,
+                                       const TourOptions& options, std::int64_t max_kicks,
                                        std::chrono::steady_clock::time_point start,
                                        TourResult& result) {
   const int n = static_cast<int>(points.size());
@@ -249,7 +250,7 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
   // Kicks draw their cities in the original numbering, so tours do not depend on it.
   search.set_kick_cities(std::move(r.inverse));
   result.initial_length = first_local_search(search, n, options.progress);
-  result.kicks = kick_schedule(search, n, options, start);
+  result.kicks = kick_schedule(search, n, options, max_kicks, start);
 
   std::vector<int> order = search.order();
   for (int& c : order) c = r.label[c];
@@ -262,6 +263,13 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
 }
 
 // ---- The solver --------------------------------------------------------------------------
+
+// The kick count: max_kicks, else kicks_per_point * (all points, duplicates included), else -1
+// (no limit).
+std::int64_t kick_budget(const TourOptions& options, std::size_t points) {
+  if (options.max_kicks >= 0 || !(options.kicks_per_point > 0.0)) return options.max_kicks;
+  return static_cast<std::int64_t>(options.kicks_per_point * static_cast<double>(points));
+}
 
 // Validates, merges duplicate points, solves the distinct ones (exactly up to
 // kExactMaxCities, else by chained_lin_kernighan) and visits each duplicate after its first.
@@ -287,7 +295,8 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
     order = detail::exact_tour(n, d);
     result.initial_length = detail::closed_length(d, order);
   } else {
-    order = chained_lin_kernighan(points, d, options, start, result);
+    order =
+        chained_lin_kernighan(points, d, options, kick_budget(options, all.size()), start, result);
   }
 
   result.order.reserve(all.size());

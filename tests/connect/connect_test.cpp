@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <set>
@@ -159,6 +160,29 @@ TEST(ConnectTest, DegenerateInputs) {
   }
   const Drawing dup = run(Style::kDelaunay, {{0, 0}, {50, 0}, {0, 50}, {50, 0}});
   EXPECT_EQ(segments_of(dup).size(), 3u);
+}
+
+// The tsp style's tour makes 2 kicks per point by default (TourOptions::kicks_per_point), so
+// it does not depend on the machine's speed; an explicit max_kicks wins.
+TEST(ConnectTest, TspMakesTwoKicksPerPoint) {
+  const auto p = random_points(200, 5, 100.0, 80.0);
+  ConnectOptions o;
+  EXPECT_EQ(o.tour.kicks_per_point, 2.0);
+  EXPECT_EQ(o.tour.max_kicks, -1);
+  o.tour.time_limit = 1000.0;
+  for (const std::int64_t kicks : {std::int64_t{-1}, std::int64_t{50}}) {
+    o.tour.max_kicks = kicks;
+    const Drawing d = connect(p, 100.0, 80.0, o);
+    TourOptions t;
+    t.time_limit = 1000.0;
+    t.max_kicks = kicks < 0 ? 400 : kicks;
+    const std::vector<int> order = solve_tour(p, t);
+    ASSERT_EQ(d.lines.size(), 1u);
+    ASSERT_EQ(d.lines[0].points.size(), order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      EXPECT_EQ(d.lines[0].points[i], p[static_cast<std::size_t>(order[i])]) << kicks;
+    }
+  }
 }
 
 TEST(ConnectTest, ChainingKeepsEverySegmentOnce) {

@@ -193,6 +193,20 @@ TEST(Tour, DeterministicForSeedAndKicks) {
   EXPECT_EQ(r.order, solve_tour(q, fixed_kicks(r.kicks, 5))) << r.kicks << " kicks";
 }
 
+// kicks_per_point counts the points given (duplicates too) and yields to max_kicks.
+TEST(Tour, KicksPerPoint) {
+  auto p = random_points(300, 12);
+  p.push_back(p[7]);  // a duplicate counts
+  TourOptions o = fixed_kicks(-1, 3);
+  o.kicks_per_point = 2.5;
+  const TourResult r = solve_tour_result(p, o);
+  EXPECT_EQ(r.kicks, 752);
+  EXPECT_EQ(r.order, solve_tour(p, fixed_kicks(752, 3)));
+  o.max_kicks = 100;
+  EXPECT_EQ(solve_tour_result(p, o).kicks, 100);
+  EXPECT_EQ(TourOptions().kicks_per_point, 0.0);  // scribble tsp: the time budget only
+}
+
 TEST(Tour, ProgressAndCancellation) {
   const auto p = random_points(3000, 41);
   TourOptions o = fixed_kicks(5000);
@@ -224,6 +238,11 @@ TEST(Tour, RejectsBadInput) {
   o = TourOptions{};
   o.max_kicks = -5;
   EXPECT_THROW(solve_tour(random_points(10, 1), o), Error);
+  for (double bad_kpp : {-1.0, std::nan(""), 1e7}) {
+    o = TourOptions{};
+    o.kicks_per_point = bad_kpp;
+    EXPECT_THROW(solve_tour(random_points(10, 1), o), Error) << bad_kpp;
+  }
   std::vector<Point> bad = random_points(10, 1);
   bad[3].x = std::nan("");
   EXPECT_THROW(solve_tour(bad, TourOptions{}), Error);
