@@ -10,36 +10,15 @@
 
 namespace scribble::cli {
 
-namespace {
-
-const char* weight_name(EdgeWeightType t) {
-  switch (t) {
-    case EdgeWeightType::euc_2d:
-      return "EUC_2D";
-    case EdgeWeightType::ceil_2d:
-      return "CEIL_2D";
-    case EdgeWeightType::att:
-      return "ATT";
-    case EdgeWeightType::geo:
-      return "GEO";
-    case EdgeWeightType::man_2d:
-      return "MAN_2D";
-    case EdgeWeightType::max_2d:
-      return "MAX_2D";
-  }
-  return "?";
-}
-
-}  // namespace
-
 Runner add_tsp_command(CLI::App& app, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand(
       "tsp", "Solve a TSPLIB instance (NODE_COORD_SECTION) and print the tour length");
   cmd->footer(
       "Prints 'NAME: n cities, length L (TYPE), S s, K kicks' on stdout (stderr when the tour\n"
-      "goes to stdout). The length is under the file's own EDGE_WEIGHT_TYPE (EUC_2D, CEIL_2D,\n"
-      "ATT, GEO, MAN_2D, MAX_2D). The tour depends only on (file, seed, kicks): rerun with\n"
-      "--kicks K to reproduce a timed run exactly.\n\n"
+      "goes to stdout). The length is under the file's own EDGE_WEIGHT_TYPE, one of\n" +
+      edge_weight_list() +
+      ".\nThe tour depends only on (file, seed, kicks): rerun with --kicks K to reproduce a timed\n"
+      "run exactly.\n\n"
       "Examples:\n"
       "  scribble tsp pr2392.tsp --time 1\n"
       "  scribble tsp usa13509.tsp --time 10 --seed 7 -o usa13509.tour\n"
@@ -64,10 +43,11 @@ Runner add_tsp_command(CLI::App& app, const GlobalOptions& global) {
     args->tour.progress = progress_bar(global);
     const TourResult r = solve_tsplib(problem, args->tour);
     const std::int64_t length = tour_length(problem, r.order);
+    const std::string type(edge_weight_name(problem.weight_type));
     char line[256];
-    std::snprintf(
-        line, sizeof line, "%zu cities, length %" PRId64 " (%s), %.2f s, %" PRId64 " kicks",
-        problem.points.size(), length, weight_name(problem.weight_type), r.seconds, r.kicks);
+    std::snprintf(line, sizeof line,
+                  "%zu cities, length %" PRId64 " (%s), %.2f s, %" PRId64 " kicks",
+                  problem.points.size(), length, type.c_str(), r.seconds, r.kicks);
     if (!args->output.empty()) {
       write_tsplib_tour(args->output, problem.name + ".tour", r.order,
                         "scribble tsp, length " + std::to_string(length));

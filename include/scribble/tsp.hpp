@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +69,16 @@ double tour_length(const std::vector<Point>& points, const std::vector<int>& ord
 // EUC_2D nint(euclid), CEIL_2D ceil(euclid), ATT pseudo-Euclidean, GEO geographical (km, the
 // TSPLIB formula with truncated degrees), MAN_2D and MAX_2D rounded L1 / L-infinity.
 enum class EdgeWeightType { euc_2d, ceil_2d, att, geo, man_2d, max_2d };
+
+// The one table of their TSPLIB names, which the parser, the CLI and its help text use.
+struct EdgeWeightInfo {
+  EdgeWeightType type;
+  std::string_view name;  // as in EDGE_WEIGHT_TYPE, e.g. "EUC_2D"
+};
+// Every type, in the order of the enum.
+std::span<const EdgeWeightInfo> edge_weight_types();
+std::string_view edge_weight_name(EdgeWeightType type);
+std::string edge_weight_list();  // "EUC_2D, CEIL_2D, ..." for help texts and errors
 
 struct TsplibProblem {
   std::string name;

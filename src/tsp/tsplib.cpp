@@ -5,7 +5,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <optional>
+#include <span>
+#include <string>
 
 #include "core/output_file.hpp"
 #include "scribble/error.hpp"
@@ -18,6 +21,19 @@ namespace scribble {
 namespace {
 
 constexpr std::int64_t kMaxDimension = static_cast<std::int64_t>(limits::kMaxPoints);
+
+// In the order of the enum (edge_weight_name indexes it).
+constexpr EdgeWeightInfo kEdgeWeights[] = {
+    {EdgeWeightType::euc_2d, "EUC_2D"}, {EdgeWeightType::ceil_2d, "CEIL_2D"},
+    {EdgeWeightType::att, "ATT"},       {EdgeWeightType::geo, "GEO"},
+    {EdgeWeightType::man_2d, "MAN_2D"}, {EdgeWeightType::max_2d, "MAX_2D"},
+};
+static_assert([] {
+  for (std::size_t i = 0; i < std::size(kEdgeWeights); ++i) {
+    if (static_cast<std::size_t>(kEdgeWeights[i].type) != i) return false;
+  }
+  return true;
+}());
 
 // Every distance is at most the L1 span of the coordinates (GEO ones at most half the earth's
 // circumference), so n times that bounds any tour: refuse files whose tours could overflow.
@@ -119,14 +135,11 @@ Keyword keyword(std::string_view line) {
 }
 
 EdgeWeightType weight_type(const std::string& v, const std::string& where) {
-  if (v == "EUC_2D") return EdgeWeightType::euc_2d;
-  if (v == "CEIL_2D") return EdgeWeightType::ceil_2d;
-  if (v == "ATT") return EdgeWeightType::att;
-  if (v == "GEO") return EdgeWeightType::geo;
-  if (v == "MAN_2D") return EdgeWeightType::man_2d;
-  if (v == "MAX_2D") return EdgeWeightType::max_2d;
-  throw Error(where, "EDGE_WEIGHT_TYPE " + shorten(v) +
-                         " is not supported (EUC_2D, CEIL_2D, ATT, GEO, MAN_2D, MAX_2D)");
+  for (const EdgeWeightInfo& info : kEdgeWeights) {
+    if (v == info.name) return info.type;
+  }
+  throw Error(where,
+              "EDGE_WEIGHT_TYPE " + shorten(v) + " is not supported (" + edge_weight_list() + ")");
 }
 
 std::int64_t dimension_of(std::string_view value, const std::string& where) {
@@ -139,6 +152,21 @@ std::int64_t dimension_of(std::string_view value, const std::string& where) {
 }
 
 }  // namespace
+
+std::span<const EdgeWeightInfo> edge_weight_types() { return kEdgeWeights; }
+
+std::string_view edge_weight_name(EdgeWeightType type) {
+  return kEdgeWeights[static_cast<std::size_t>(type)].name;
+}
+
+std::string edge_weight_list() {
+  std::string out;
+  for (const EdgeWeightInfo& info : kEdgeWeights) {
+    if (!out.empty()) out += ", ";
+    out += info.name;
+  }
+  return out;
+}
 
 TsplibProblem parse_tsplib(std::string_view text, const std::string& source) {
   TsplibProblem problem;

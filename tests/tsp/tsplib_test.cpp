@@ -1,6 +1,8 @@
 // TSPLIB reader, distances, tour files and the solver under the file's own distance.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstddef>
 #include <fstream>
 #include <string>
 
@@ -143,6 +145,8 @@ TEST(Tsplib, MalformedInputGivesAClearError) {
   const std::string unknown = parse_error("DIMENSION : 4\nEDGE_WEIGHT_TYPE : EXPLICIT\n" + coords);
   EXPECT_NE(unknown.find("EDGE_WEIGHT_TYPE EXPLICIT is not supported"), std::string::npos)
       << unknown;
+  EXPECT_NE(unknown.find("(EUC_2D, CEIL_2D, ATT, GEO, MAN_2D, MAX_2D)"), std::string::npos)
+      << unknown;
   EXPECT_NE(parse_error("TYPE : ATSP\n").find("not supported"), std::string::npos);
   EXPECT_NE(parse_error(kHeader + "NODE_COORD_SECTION\n1 0 0\n1 1 0\n").find("given twice"),
             std::string::npos);
@@ -188,6 +192,26 @@ TEST(Tsplib, SolvesUnderTheFileDistance) {
   for (int i = 0; i < 30; ++i) identity[i] = i;
   EXPECT_LE(tour_length(p, r.order), tour_length(p, identity));
   EXPECT_EQ(static_cast<double>(tour_length(p, r.order)), r.length);
+}
+
+// One name table: every type parses from its name (any case), in the order of the enum.
+TEST(Tsplib, EdgeWeightNamesRoundTrip) {
+  ASSERT_EQ(edge_weight_types().size(), 6u);
+  for (std::size_t i = 0; i < edge_weight_types().size(); ++i) {
+    const EdgeWeightInfo& info = edge_weight_types()[i];
+    EXPECT_EQ(static_cast<std::size_t>(info.type), i);
+    EXPECT_EQ(edge_weight_name(info.type), info.name);
+    const std::string name(info.name);
+    std::string lower = name;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const std::string& spelled : {name, lower}) {
+      const TsplibProblem p = parse_tsplib(
+          "DIMENSION : 2\nEDGE_WEIGHT_TYPE : " + spelled + "\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n",
+          "in.tsp");
+      EXPECT_EQ(p.weight_type, info.type) << spelled;
+    }
+  }
+  EXPECT_EQ(edge_weight_list(), "EUC_2D, CEIL_2D, ATT, GEO, MAN_2D, MAX_2D");
 }
 
 }  // namespace
