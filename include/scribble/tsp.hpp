@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,19 +19,26 @@ struct TourOptions {
   // search always run to completion (a few seconds at 1M cities); the kick phase stops when the
   // budget is spent or after `max_kicks` kicks, whichever comes first.
   double time_limit = 1.0;
-  // Kicks (perturbation + local re-optimisation) of the improvement phase; -1 = no limit (stop
-  // at time_limit only). The tour is a pure function of (points, seed, kicks done): pass a
-  // max_kicks and a generous time_limit for results that do not depend on the machine.
+  // Kicks (perturbation + local re-optimisation) of the improvement phase; -1 = as many as
+  // kicks_per_point gives, or no limit (stop at time_limit only) when that is 0. The tour is a
+  // pure function of (points, seed, kicks done): pass a max_kicks and a generous time_limit for
+  // results that do not depend on the machine.
   std::int64_t max_kicks = -1;
+  // Used when max_kicks is -1 and this is > 0: the solve makes kicks_per_point * n kicks (n =
+  // points.size(), duplicates included), so the tour does not depend on the machine's speed and
+  // time_limit is only a cap. In [0, 1e6]; 0 = no count from the points.
+  double kicks_per_point = 0.0;
   std::uint64_t seed = 1;
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;
 };
 
-// Default options with a different time limit (for option structs that embed TourOptions).
-inline TourOptions capped_tour(double seconds) {
+// Default options with a different time limit and kicks per point (for option structs that
+// embed TourOptions).
+inline TourOptions capped_tour(double seconds, double kicks_per_point = 0.0) {
   TourOptions t;
   t.time_limit = seconds;
+  t.kicks_per_point = kicks_per_point;
   return t;
 }
 
@@ -61,6 +69,16 @@ double tour_length(const std::vector<Point>& points, const std::vector<int>& ord
 // EUC_2D nint(euclid), CEIL_2D ceil(euclid), ATT pseudo-Euclidean, GEO geographical (km, the
 // TSPLIB formula with truncated degrees), MAN_2D and MAX_2D rounded L1 / L-infinity.
 enum class EdgeWeightType { euc_2d, ceil_2d, att, geo, man_2d, max_2d };
+
+// The one table of their TSPLIB names, which the parser, the CLI and its help text use.
+struct EdgeWeightInfo {
+  EdgeWeightType type;
+  std::string_view name;  // as in EDGE_WEIGHT_TYPE, e.g. "EUC_2D"
+};
+// Every type, in the order of the enum.
+std::span<const EdgeWeightInfo> edge_weight_types();
+std::string_view edge_weight_name(EdgeWeightType type);
+std::string edge_weight_list();  // "EUC_2D, CEIL_2D, ..." for help texts and errors
 
 struct TsplibProblem {
   std::string name;
