@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "cli/run.hpp"
 #include "support/synthetic.hpp"
 
 namespace {
@@ -26,6 +27,7 @@ int run_and_signal(const std::string& dir, int sig, double after_seconds) {
           out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  EXPECT_TRUE(scribble::test::wait_until_catching(pid, sig));
   std::this_thread::sleep_for(std::chrono::duration<double>(after_seconds));
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, sig);

@@ -141,7 +141,8 @@ TEST_F(IoTest, OneSignalStopsABlockedRead) {
             static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_TRUE(scribble::test::wait_until_catching(pid, sig));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the blocking open
     const auto sent = std::chrono::steady_clock::now();
     kill(pid, sig);
     int status = 0;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -38,6 +39,23 @@ inline Result run_scribble(const std::string& args, const std::string& dir,
   r.out = slurp_file(out);
   r.err = slurp_file(err);
   return r;
+}
+
+// Waits (up to 20 s) until process `pid` has a handler installed for `sig` (the SigCgt mask in
+// /proc/PID/status), so a signal sent next meets the program's handler, not a process still
+// starting up (slow under sanitizers and load). False when it never does.
+inline bool wait_until_catching(int pid, int sig) {
+  for (int i = 0; i < 2000; ++i) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("SigCgt:", 0) != 0) continue;
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      if (mask >> (sig - 1) & 1) return true;
+    }
+    usleep(10000);
+  }
+  return false;
 }
 
 // The error conventions: exit code 2, one line "scribble: <what>: <why>" naming `needle`.
