@@ -1,5 +1,6 @@
-// The one place a Drawing becomes Cairo paths: used by the coverage rasteriser and the PDF
-// writer, so what is measured is what is written.
+// A whole Drawing as Cairo paths, for the PDF writer. The coverage rasteriser (raster.cpp)
+// strokes the same geometry (round caps and joins, dots as discs) region by region, so what
+// is measured is what is written.
 #pragma once
 
 #include <cairo.h>
