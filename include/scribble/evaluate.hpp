@@ -47,6 +47,7 @@ struct EvalOptions {
   double min_bin_fraction = 0.002;  // ... and bins holding fewer than this share of pixels
   double ssim_window_sigma = 1.5;   // SSIM's Gaussian window (Wang et al. 2004), pixels, > 0
   int supersample = 4;              // coverage rasteriser samples per pixel side, 1..16
+  double raster_work = kDefaultRasterWork;  // the rasteriser's budget (RasterOptions::max_work)
   // The target is a patches chart (make_chart(kPatches, W, H)): also measure each patch,
   // trimmed by patch_inset pixels per side (-1 = ceil(h) when n is known, else 2), and fit
   // gamma to the 16 patches (ToneReport::patches, patch_fit). Error("--patches", ...) if the
@@ -97,7 +98,8 @@ struct ToneReport {
 // Rasterises `drawing` as coverage on the target's grid and compares. The drawing's frame is
 // scaled uniformly onto the target (scale = target.width / drawing.width; line width and dot
 // diameter scale too). Throws Error("evaluate", ...) when the frame is empty or its aspect
-// ratio differs from the target's by more than one pixel, or the target is empty.
+// ratio differs from the target's by more than one pixel, or the target is empty, and
+// Error("raster", ...) when rasterising it would exceed options.raster_work or memory.
 ToneReport evaluate(const Drawing& drawing, const DensityMap& target, const EvalOptions& options);
 
 // The same comparison for a given coverage raster. REQUIRES: same size as `target`
@@ -105,10 +107,13 @@ ToneReport evaluate(const Drawing& drawing, const DensityMap& target, const Eval
 ToneReport evaluate_coverage(const Coverage& coverage, const DensityMap& target,
                              const EvalOptions& options);
 
-// The coverage evaluate() compares: `drawing` scaled onto a width x height grid, segments far
-// outside the frame clipped first (exact for round caps and joins), then scribble::rasterize
-// with `supersample` reduced to 32767 / max(width, height) when larger (Cairo's size limit).
+// The coverage evaluate() compares: scribble::rasterize of `drawing` scaled onto a width x
+// height grid (RasterOptions scale, width and height set from it), with `supersample` reduced to
+// 32767 / max(width, height) when larger. Throws Error("evaluate", ...) for an empty grid or
+// frame and Error("raster", ...) as rasterize() does (work budget, memory).
 Coverage rasterize_on_grid(const Drawing& drawing, int width, int height, int supersample = 4);
+Coverage rasterize_on_grid(const Drawing& drawing, int width, int height,
+                           const RasterOptions& options);
 
 // The blur evaluate() applies to both sides: Gaussian of `sigma` pixels on a width x height
 // row-major image, borders renormalised (outside counts as missing, so flat stays flat).

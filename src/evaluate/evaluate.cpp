@@ -15,7 +15,6 @@
 #include <string>
 
 #include "evaluate/blur.hpp"
-#include "geometry/segments.hpp"
 #include "scribble/error.hpp"
 
 namespace scribble {
@@ -53,6 +52,7 @@ void EvalOptions::validate() const {
     throw Error("ssim_window_sigma", "must be in (0, 100]");
   }
   if (supersample < 1 || supersample > 16) throw Error("--supersample", "must be in 1..16");
+  if (!(raster_work >= 0.0)) throw Error("raster_work", "must be >= 0");
   if (patch_inset < -1 || patch_inset > 100000) throw Error("patch_inset", "must be -1 or >= 0");
 }
 
@@ -250,85 +250,32 @@ ToneFit fit_tone_law(const std::vector<double>& target, const std::vector<double
 }
 
 Coverage rasterize_on_grid(const Drawing& drawing, int width, int height, int supersample) {
+  RasterOptions raster;
+  raster.supersample = supersample;
+  return rasterize_on_grid(drawing, width, height, raster);
+}
+
+Coverage rasterize_on_grid(const Drawing& drawing, int width, int height,
+                           const RasterOptions& options) {
   if (width <= 0 || height <= 0) throw Error("evaluate", "empty target grid");
   if (!(drawing.width > 0.0) || !(drawing.height > 0.0) || !std::isfinite(drawing.width) ||
       !std::isfinite(drawing.height)) {
     throw Error("evaluate", "the drawing has an empty frame");
   }
-  const double scale = width / drawing.width;
-  Drawing grid;
-  grid.width = width;
-  grid.height = height;
-  grid.line_width = drawing.line_width * scale;
-  grid.dot_diameter = drawing.dot_diameter * scale;
-  if (!std::isfinite(grid.line_width) || !std::isfinite(grid.dot_diameter)) {
+  // No copy of the drawing: the rasteriser scales it, and clips what lies far outside the
+  // frame tile by tile (exact for round caps and joins).
+  RasterOptions raster = options;
+  raster.scale = width / drawing.width;
+  raster.width = width;
+  raster.height = height;
+  if (!std::isfinite(drawing.line_width * raster.scale) ||
+      !std::isfinite(drawing.dot_diameter * raster.scale)) {
     throw Error("evaluate", "line width or dot diameter is not finite");
   }
-  // Ink more than half a pen outside the frame cannot reach it; clipping there keeps Cairo's
-  // fixed-point coordinates in range. Round caps and joins make a polyline's stroke the union
-  // of its segments' strokes, so clipping segment by segment changes nothing inside.
-  const double m = std::max(grid.line_width, grid.dot_diameter) / 2.0 + 2.0;
-  const double bx0 = -m, by0 = -m, bx1 = width + m, by1 = height + m;
-  auto inside = [&](const Point& p) {
-    return p.x >= bx0 && p.x <= bx1 && p.y >= by0 && p.y <= by1;
-  };
-  auto to_grid = [&](const Point& p) {
-    const Point q{p.x * scale, p.y * scale};
-    if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
-      throw Error("evaluate", "the drawing has a non-finite coordinate");
-    }
-    return q;
-  };
-  for (const Polyline& line : drawing.lines) {
-    if (line.points.empty()) continue;
-    Polyline g;
-    g.closed = line.closed;
-    g.points.reserve(line.points.size());
-    bool all_inside = true;
-    for (const Point& p : line.points) {
-      g.points.push_back(to_grid(p));
-      all_inside = all_inside && inside(g.points.back());
-    }
-    if (all_inside) {
-      grid.lines.push_back(std::move(g));
-      continue;
-    }
-    const std::size_t n = g.points.size();
-    const std::size_t segments = line.closed && n > 2 ? n : n - 1;
-    for (std::size_t i = 0; i < std::max<std::size_t>(segments, 1); ++i) {
-      detail::Segment seg{g.points[i], g.points[(i + 1) % n]};
-      if (seg.a == seg.b) {  // a dot drawn as a zero-length line
-        if (Rect{bx0, by0, bx1, by1}.contains(seg.a)) grid.lines.push_back({{seg.a, seg.b}, false});
-      } else if (detail::clip_segment(seg, Rect{bx0, by0, bx1, by1})) {
-        grid.lines.push_back({{seg.a, seg.b}, false});
-      }
-    }
-  }
-  const double r = grid.dot_diameter / 2.0;
-  for (const Point& p : drawing.dots) {
-    const Point q = to_grid(p);
-    if (q.x >= bx0 - r && q.x <= bx1 + r && q.y >= by0 - r && q.y <= by1 + r) {
-      grid.dots.push_back(q);
-    }
-  }
-  RasterOptions raster;
-  raster.scale = 1.0;
-  // Cairo surfaces stop at 32767 pixels a side: big targets get fewer samples (Cairo's own
-  // anti-aliasing still resolves the edges).
-  raster.supersample = std::clamp(supersample, 1, std::max(1, 32767 / std::max(width, height)));
-  Coverage c = rasterize(grid, raster);
-  if (c.width == width && c.height == height) return c;
-  Coverage fit;  // rounding in the rasteriser's ceil: copy onto the exact grid
-  fit.width = width;
-  fit.height = height;
-  fit.ink.assign(static_cast<std::size_t>(width) * height, 0.0f);
-  for (int y = 0; y < std::min(height, c.height); ++y) {
-    for (int x = 0; x < std::min(width, c.width); ++x) {
-      fit.ink[static_cast<std::size_t>(y) * width + x] =
-          c.ink[static_cast<std::size_t>(y) * c.width + x];
-    }
-  }
-  return fit;
+  // Big targets get fewer samples (Cairo's own anti-aliasing still resolves the edges).
+  raster.supersample =
+      std::clamp(options.supersample, 1, std::max(1, 32767 / std::max(width, height)));
+  return rasterize(drawing, raster);
 }
 
 int estimate_point_count(const Drawing& drawing) {
@@ -412,7 +359,11 @@ ToneReport evaluate(const Drawing& drawing, const DensityMap& target, const Eval
       throw Error("evaluate", "the drawing is empty: give sigmas to evaluate it");
     }
   }
-  const Coverage coverage = rasterize_on_grid(drawing, w, h, resolved.supersample);
+  RasterOptions raster;
+  raster.supersample = resolved.supersample;
+  raster.max_work = resolved.raster_work;
+  raster.progress = resolved.progress;
+  const Coverage coverage = rasterize_on_grid(drawing, w, h, raster);
   return evaluate_coverage(coverage, target, resolved);
 }
 
