@@ -379,14 +379,14 @@ class SvgReader {
     set_pen(line_width_, state.stroke_width * state.ctm.scale(), "stroke width", at);
     out_.line_width = *line_width_;
     for (detail::Subpath& s : subpaths) {
+      // Transformed in place and moved: a copy would double the peak memory of a long path.
+      for (Point& p : s.points) {
+        p = state.ctm.apply(p);
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail(at, "coordinate overflows");
+      }
       Polyline line;
       line.closed = s.closed;
-      line.points.reserve(s.points.size());
-      for (const Point& p : s.points) {
-        const Point q = state.ctm.apply(p);
-        if (!std::isfinite(q.x) || !std::isfinite(q.y)) fail(at, "coordinate overflows");
-        line.points.push_back(q);
-      }
+      line.points = std::move(s.points);
       out_.lines.push_back(std::move(line));
     }
   }
