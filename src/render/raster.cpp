@@ -3,7 +3,7 @@
 // overlapping lines count once, as ink on paper does.
 //
 // Why regions (issue 14): stroking the whole drawing as one path made Cairo hold every outline
-// edge at once (a 5M-vertex walk: 3.9 GB, a crash under a 3 GB address-space cap, and 4.7 % of
+// edge at once (a 5M-vertex walk: 3.9 GB, a crash under a 3 GB address-space cap, and 4 % of
 // its ink lost) and sweep every edge of a self-crossing drawing on every sample row (15 min).
 // With round caps and joins a polyline's stroke is exactly the union of its segments'
 // capsules, so a region strokes only the runs of consecutive segments that come within half a
