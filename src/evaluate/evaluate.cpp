@@ -1,4 +1,4 @@
-// Tone evaluation (algorithms.md section 5; the tone law of Ahmed, "From Stippling to
+// Tone evaluation (docs/evaluate.md; the tone law of Ahmed, "From Stippling to
 // Scribbling", Bridges 2015, eq. 5). The drawing is rasterised as ink coverage by the shared
 // Cairo rasteriser on the target's grid; coverage and target darkness are blurred by the same
 // Gaussian (the eye's, and the plot's, low-pass) and compared: MAE, RMSE, PSNR, SSIM (Wang,
