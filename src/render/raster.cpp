@@ -24,8 +24,9 @@
 //    over RasterOptions::max_work fails at once with Error("raster", ...); while drawing,
 //    kRunSlack times the budget is the hard limit.
 //  - Cairo 1.16 crashes (longjmp to a stale jmp_buf) when malloc fails inside its scan
-//    converter, so before each tile kHeadroom bytes, far more than a call needs, are reserved
-//    and released: when they cannot be had, Error instead of a crash.
+//    converter, so before each band of tiles kHeadroom bytes, far more than a call needs, and
+//    room for the band's lists are reserved and released: when they cannot be had, Error
+//    instead of a crash.
 #include "scribble/raster.hpp"
 
 #include <cairo.h>
@@ -92,9 +93,10 @@ void check(cairo_status_t status) {
   if (status != CAIRO_STATUS_SUCCESS) throw Error("raster", cairo_status_to_string(status));
 }
 
-// Cairo's scan converter crashes when malloc fails: make sure a call's worth is there.
-void ensure_headroom() {
-  void* p = std::malloc(kHeadroom);
+// Cairo's scan converter crashes when malloc fails: make sure there is room for its calls
+// (a few MB each) and `more` bytes of our own.
+void ensure_headroom(std::size_t more) {
+  void* p = std::malloc(kHeadroom + more);
   if (!p) throw Error("raster", "out of memory (no room left for Cairo)");
   std::free(p);
 }
@@ -225,14 +227,8 @@ class Renderer {
     return work;
   }
 
-  // Draws the tile `region`; `lines` and `dots` hold (at least) everything that reaches it,
+  // Draws the region; `lines` and `dots` hold (at least) everything that reaches it,
   // ascending.
-  void tile(const Region& region, const Items& lines, const Items& dots) {
-    ensure_headroom();
-    render(region, lines, dots);
-  }
-
- private:
   void render(const Region& region, const Items& lines, const Items& dots) {
     Items mine_l = select(region, lines, line_r_, [&](std::uint32_t g) { return segment(g); });
     Items mine_d = select(region, dots, dot_r_, [&](std::uint32_t i) { return dot(i); });
@@ -493,11 +489,14 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
                               " (long lines crossing over and over; fewer or shorter lines, a " +
                               "wider pen, or a smaller target)");
   }
+  const int cols = (width + tile - 1) / tile;
   each_tile([&](int band, const Region& region, const Items& lines, const Items& dots) {
-    if (region.x0 == 0) {
-      report_progress(options.progress, "raster", static_cast<double>(band) / bands);
-    }
-    renderer.tile(region, lines, dots);
+    const int col = region.x0 / tile;
+    report_progress(options.progress, "raster",
+                    (static_cast<double>(band) * cols + col) / (static_cast<double>(bands) * cols));
+    // Once a band: room for Cairo, and for the band's tile and region lists (a few levels).
+    if (col == 0) ensure_headroom(16 * sizeof(std::uint32_t) * (lines.size() + dots.size()));
+    renderer.render(region, lines, dots);
   });
   report_progress(options.progress, "raster", 1.0);
   return out;

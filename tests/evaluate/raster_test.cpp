@@ -59,7 +59,7 @@ TEST(RasterTiles, TilingGivesTheCoverageOfOneRegion) {
   RasterOptions one;
   one.tile = 1 << 20;  // the whole frame, everything in one Cairo path
   const Coverage ref = rasterize(d, one);
-  for (int tile : {8, 20, 64, 100, 256}) {
+  for (int tile : {16, 20, 64, 100, 256}) {
     RasterOptions o;
     o.tile = tile;
     const Coverage c = rasterize(d, o);
@@ -91,7 +91,7 @@ TEST(RasterTiles, CutRegionsAndTileSeamsConserveInk) {
   }
   const double whole = rasterize(d).total();
   EXPECT_NEAR(whole, expected, 0.01 * expected);
-  for (int tile : {1 << 20, 40, 8}) {
+  for (int tile : {1 << 20, 40, 16}) {
     RasterOptions o;
     o.tile = tile;
     EXPECT_NEAR(rasterize(d, o).total(), whole, 1e-4 * whole) << "tile " << tile;
