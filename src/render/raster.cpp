@@ -24,9 +24,9 @@
 //    over RasterOptions::max_work fails at once with Error("raster", ...); while drawing,
 //    kRunSlack times the budget is the hard limit.
 //  - Cairo 1.16 crashes (longjmp to a stale jmp_buf) when malloc fails inside its scan
-//    converter, so before each band of tiles kHeadroom bytes, far more than a call needs, and
-//    room for the band's lists are reserved and released: when they cannot be had, Error
-//    instead of a crash.
+//    converter, so before the first band of tiles and every heavy one kHeadroom bytes, far more
+//    than a call needs, and room for the band's lists are reserved and released: when they
+//    cannot be had, Error instead of a crash.
 #include "scribble/raster.hpp"
 
 #include <cairo.h>
@@ -494,8 +494,13 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
     const int col = region.x0 / tile;
     report_progress(options.progress, "raster",
                     (static_cast<double>(band) * cols + col) / (static_cast<double>(bands) * cols));
-    // Once a band: room for Cairo, and for the band's tile and region lists (a few levels).
-    if (col == 0) ensure_headroom(16 * sizeof(std::uint32_t) * (lines.size() + dots.size()));
+    // Room for Cairo, and for the band's tile and region lists (a few levels): before the
+    // first band, and before every heavy one (where our lists grow). Not before every light
+    // band: a 64 MB malloc a band costs seconds on a tall, thin image (minutes under ASan).
+    const std::size_t pieces = lines.size() + dots.size();
+    if (col == 0 && (band == 0 || pieces > kMaxPieces)) {
+      ensure_headroom(16 * sizeof(std::uint32_t) * pieces);
+    }
     renderer.render(region, lines, dots);
   });
   report_progress(options.progress, "raster", 1.0);
