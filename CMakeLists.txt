@@ -52,17 +52,17 @@ scribble_stage(stipple PUBLIC_DEPS scribble_core
                PRIVATE_DEPS scribble_geometry CGAL::CGAL Eigen3::Eigen)
 scribble_stage(tsp PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(connect PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry scribble_tsp)
-scribble_stage(render PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_plot PkgConfig::CAIRO)
-scribble_stage(evaluate PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_render scribble_geometry)
+scribble_stage(output PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_plot PkgConfig::CAIRO)
+scribble_stage(evaluate PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_output scribble_geometry)
 scribble_stage(rd PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(plot PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(pipeline PUBLIC_DEPS scribble_core
-               PRIVATE_DEPS scribble_stipple scribble_connect scribble_rd scribble_render
+               PRIVATE_DEPS scribble_stipple scribble_connect scribble_rd scribble_output
                             scribble_evaluate)
 
 add_library(scribble INTERFACE)
 target_link_libraries(scribble INTERFACE scribble_core scribble_geometry scribble_stipple
-                      scribble_tsp scribble_connect scribble_render scribble_evaluate
+                      scribble_tsp scribble_connect scribble_output scribble_evaluate
                       scribble_rd scribble_plot scribble_pipeline)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/scribble/*.cpp)

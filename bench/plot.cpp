@@ -51,10 +51,11 @@ int main(int argc, char** argv) {
     if (info.family == StyleFamily::kDots) continue;  // a line bench: the pen draws strokes
     const Style s = info.style;
     RenderOptions ro;
-    ro.style = s;
-    ro.count = n;
-    ro.line_width = 0.3 / mm;
-    ro.tour.time_limit = 5.0;
+    ro.connect.style = s;
+    ro.stipple.count = n;
+    ro.ink.fixed_width = 0.3 / mm;
+    ro.connect.tour.time_limit = 5.0;
+    ro.plot.page = a4;
     const double t0 = now();
     const RenderResult r = render(image, ro);
     PlotOptions po;
@@ -62,8 +63,7 @@ int main(int argc, char** argv) {
     po.optimize = false;
     const PlotResult naive = plot(one_stroke_per_segment(r.drawing), po);
     const PlotResult chained = plot(r.drawing, po);
-    po.optimize = true;
-    const PlotResult best = plot(r.drawing, po);
+    const PlotResult& best = r.plot;  // render's own plot stage: optimised on the page
     const PlotStats& after = best.after;
     WriteOptions wo;
     wo.width_mm = best.width_mm;

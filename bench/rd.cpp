@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "scribble/tone.hpp"
+#include "scribble/preprocess.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ double median_seconds(int repeats, F f) {
 int main(int argc, char** argv) {
   using namespace scribble;
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
-  const DensityMap d = preprocess(darkness(sample_image()), ToneOptions{8.0, 2.0});
+  const DensityMap d = preprocess(darkness(sample_image()), PreprocessOptions{8.0, 2.0});
   std::printf("recursive division, 512x512 sample, contrast 8, median of %d runs\n", repeats);
   std::printf("%-16s %8s %10s\n", "step", "n", "ms");
   for (int n : {1000, 14000, 100000}) {

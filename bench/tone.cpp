@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "scribble/chart.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
 #include "scribble/raster.hpp"
@@ -145,11 +146,11 @@ int main(int argc, char** argv) {
         // Stipples are calibrated as they are meant to be drawn: without pre-processing.
         const bool pre = variant == 1 || (variant == 2 && info.preprocess);
         RenderOptions ro;
-        ro.style = s;
-        ro.count = n;
+        ro.connect.style = s;
+        ro.stipple.count = n;
         ro.preprocess = pre;
-        ro.calibrate = variant == 2 ? calibrate : 0;
-        ro.tour.time_limit = 1.0;
+        ro.calibration.passes = variant == 2 ? calibrate : 0;
+        ro.connect.tour.time_limit = 1.0;
         const double t0 = now();
         const RenderResult r = render(in.image, ro);
         const double secs = now() - t0;
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
         Row row{in.name,
                 std::string(style_name(s)),
                 pre,
-                ro.calibrate,
+                ro.calibration.passes,
                 t.per_sigma[0].gamma,
                 t.per_sigma[0].mae,
                 t.per_sigma[1].mae,
@@ -188,7 +189,7 @@ int main(int argc, char** argv) {
   std::vector<Coverage> tiles;
   Coverage orig{photo.image.width, photo.image.height, {}};
   for (float g : photo.image.grey) orig.ink.push_back(1.0f - g);
-  const DensityMap pre = preprocess(darkness(photo.image), ToneOptions{});
+  const DensityMap pre = preprocess(darkness(photo.image), PreprocessOptions{});
   Coverage pc{photo.image.width, photo.image.height, {}};
   for (double v : pre.values()) pc.ink.push_back(static_cast<float>(v));
   for (bool p : {false, true}) {

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "scribble/error.hpp"
-#include "scribble/evaluate.hpp"
+#include "scribble/svg_read.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

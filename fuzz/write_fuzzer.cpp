@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "render/encode.hpp"
+#include "output/encode.hpp"
 #include "scribble/error.hpp"
 
 namespace {

@@ -24,6 +24,9 @@ foreach(dir ${stage_dirs})
   endif()
   add_executable(${stage}_tests ${srcs})
   if(stage STREQUAL "cli")
+    # The CLI's table of option flags is tested against the binary's help texts.
+    target_sources(${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/scribble/option_flags.cpp)
+    target_include_directories(${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/scribble)
     target_link_libraries(${stage}_tests PRIVATE scribble scribble_test_support GTest::gtest_main)
     target_compile_definitions(${stage}_tests PRIVATE
                                SCRIBBLE_BINARY="$<TARGET_FILE:scribble_cli>")

@@ -10,8 +10,8 @@
 #include <string_view>
 
 #include "scribble/image.hpp"
+#include "scribble/preprocess.hpp"
 #include "scribble/progress.hpp"
-#include "scribble/tone.hpp"
 
 namespace scribble::cli {
 
@@ -34,7 +34,7 @@ Runner add_chart_command(CLI::App& app, const GlobalOptions& global);
 Runner add_stats_command(CLI::App& app, const GlobalOptions& global);
 
 // --contrast and --exponent on `cmd` (shared by every command that pre-processes).
-void add_tone_options(CLI::App& cmd, ToneOptions& tone, std::string& contrast_text);
+void add_preprocess_options(CLI::App& cmd, PreprocessOptions& tone, std::string& contrast_text);
 // "inf", "" or a number; throws Error("--contrast", ...) otherwise.
 double parse_contrast(const std::string& text);
 

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "cli.hpp"
-#include "scribble/evaluate.hpp"
+#include "scribble/chart.hpp"
 
 namespace scribble::cli {
 

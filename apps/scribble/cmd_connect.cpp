@@ -101,19 +101,18 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
                               " points is inside the frame");
     }
     Drawing d = connect(inside, w, h, co);
-    InkReport ink;
-    if (args->plot.pen_width_mm > 0) {
-      const double mm = plot_mm_per_unit(w, h, plot_options(args->plot));
-      (d.lines.empty() ? d.dot_diameter : d.line_width) = args->plot.pen_width_mm / mm;
-    } else if (args->line_width >= 0.0) {
-      (d.lines.empty() ? d.dot_diameter : d.line_width) = args->line_width;
-    } else if (set.image_ink > 0.0 && args->bbox.empty()) {
-      InkOptions io;
-      io.target_ink = set.image_ink;
-      ink = apply_equal_ink(d, io);
-    } else {
-      d.line_width = 0.0;
-      d.dot_diameter = 1.0;
+    // With a pen, the plot stage writes its width; otherwise the width is chosen here.
+    if (!(args->plot.pen_width_mm > 0)) {
+      if (args->line_width >= 0.0) {
+        (d.lines.empty() ? d.dot_diameter : d.line_width) = args->line_width;
+      } else if (set.image_ink > 0.0 && args->bbox.empty()) {
+        InkOptions io;
+        io.target_ink = set.image_ink;
+        apply_equal_ink(d, io);
+      } else {
+        d.line_width = 0.0;
+        d.dot_diameter = 1.0;
+      }
     }
     // Back to the caller's coordinates (a frame from the extent stays at the origin).
     const Point moved{from_extent ? -x0 : 0.0, from_extent ? -y0 : 0.0};
@@ -126,7 +125,8 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       d.width = x0 + w, d.height = y0 + h;
     }
     const std::string plot_line =
-        appendix ? std::string() : finish_and_write(d, args->plot, args->output, format);
+        appendix ? std::string()
+                 : write_plot(plot(d, plot_options(args->plot)), args->plot, args->output, format);
     if (appendix) write_drawing(d, args->output, format, wo);
     char line[384];
     std::snprintf(line, sizeof line, "%s: %zu points (%zu outside the frame), %zu segments",

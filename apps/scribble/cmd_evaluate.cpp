@@ -7,6 +7,7 @@
 #include "cli.hpp"
 #include "scribble/density.hpp"
 #include "scribble/evaluate.hpp"
+#include "scribble/svg_read.hpp"
 
 namespace scribble::cli {
 

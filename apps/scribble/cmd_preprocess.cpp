@@ -4,11 +4,11 @@
 #include "cli.hpp"
 #include "scribble/density.hpp"
 #include "scribble/error.hpp"
-#include "scribble/tone.hpp"
+#include "scribble/preprocess.hpp"
 
 namespace scribble::cli {
 
-void add_tone_options(CLI::App& cmd, ToneOptions& tone, std::string& contrast_text) {
+void add_preprocess_options(CLI::App& cmd, PreprocessOptions& tone, std::string& contrast_text) {
   cmd.add_option("--contrast", contrast_text,
                  "Contrast K >= 1: darkness maps to [1, K] before the power, so the densest "
                  "pixel is at most K^E times the lightest; 'inf' (default) = no mapping");
@@ -38,13 +38,13 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble preprocess photo.png -o - --no-dither > rounded.png");
   struct Args {
     std::string input, output, contrast;
-    ToneOptions tone;
+    PreprocessOptions tone;
     bool no_dither = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
   cmd->add_option("-o,--output", args->output, "Output PNG path, or - for stdout")->required();
-  add_tone_options(*cmd, args->tone, args->contrast);
+  add_preprocess_options(*cmd, args->tone, args->contrast);
   cmd->add_flag("--no-dither", args->no_dither, "Round to 8 bits instead of error diffusion");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;

@@ -62,25 +62,27 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
                   "Output format instead of the extension's: svg, eps, pdf, png, hpgl, gcode "
                   "(for -o -, a device or a FIFO)");
   cmd->add_option("--style", args->style, "Line style: " + style_list() + " (default tsp)");
-  cmd->add_option("-n,--points", args->render.count, "Number of stipple points (default 5000)");
+  cmd->add_option(
+      "-n,--points", args->render.stipple.count,
+      "Number of stipple points (default " + std::to_string(RenderOptions{}.stipple.count) + ")");
   cmd->add_flag("--preprocess", args->preprocess, "Apply the paper's pre-processing");
   cmd->add_flag("--no-preprocess", args->no_preprocess, "Skip the pre-processing");
-  add_tone_options(*cmd, args->render.tone, args->contrast);
+  add_preprocess_options(*cmd, args->render.preprocessing, args->contrast);
   cmd->add_option("--method", args->method, "Stippling method: cccvt (default), wcvt, sample");
   cmd->add_option("--iterations", args->render.stipple.max_iterations,
                   "Stippling iterations limit (default " +
                       std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->render.stipple.seed, "Random seed (default 1)");
-  cmd->add_option("--kicks", args->render.tour.max_kicks,
+  cmd->add_option("--kicks", args->render.connect.tour.max_kicks,
                   "TSP: improvement kicks (default 2 per point; the tour then depends only on "
                   "the input and seed)");
-  cmd->add_option("--time", args->render.tour.time_limit,
+  cmd->add_option("--time", args->render.connect.tour.time_limit,
                   "TSP: cap on the tour's seconds (default 30)");
-  cmd->add_option("--line-width", args->render.line_width,
+  cmd->add_option("--line-width", args->render.ink.fixed_width,
                   "Fix the line width (pixels) instead of equal ink; the ink ratio is reported");
   cmd->add_flag("--no-compensate", args->no_compensate,
                 "Use the nominal width sum(d)/L without correcting for overlaps");
-  cmd->add_option("--calibrate", args->render.calibrate,
+  cmd->add_option("--calibrate", args->render.calibration.passes,
                   "Tone calibration passes: measure the rendering against the input, correct "
                   "the tone curve and the local error, render again (0..10, default 2; each "
                   "costs a render; 0 = the paper's plain pipeline)");
@@ -97,36 +99,35 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     }
     if (args->preprocess) ro.preprocess = true;
     if (args->no_preprocess) ro.preprocess = false;
-    ro.style = parse_style(args->style);
+    ro.connect.style = parse_style(args->style);
     ro.stipple.method = parse_stipple_method(args->method);
-    ro.tone.contrast = parse_contrast(args->contrast);
-    ro.tour.seed = ro.stipple.seed;
-    ro.compensate = !args->no_compensate;
+    ro.preprocessing.contrast = parse_contrast(args->contrast);
+    ro.connect.tour.seed = ro.stipple.seed;
+    ro.ink.compensate = !args->no_compensate;
     ro.progress = progress_bar(global);
     const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
                           : args->output == "-" ? Format::kSvg
                                                 : format_for_path(args->output);  // fail early
+    ro.plot = plot_options(args->plot);
     ro.validate();
     validated_write_options(args->plot);
     const Image image = load_input(args->input, global);
-    const double mm = plot_mm_per_unit(image.width, image.height, plot_options(args->plot));
-    if (args->plot.pen_width_mm > 0) ro.pen_width = args->plot.pen_width_mm / mm;
-    check_memory(global, image.width, image.height, ro.count);
+    check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);
-    const std::string plot_line = finish_and_write(r.drawing, args->plot, args->output, format);
+    const std::string plot_line = write_plot(r.plot, args->plot, args->output, format);
     char line[512];
     const bool dots = r.drawing.lines.empty();
     std::snprintf(line, sizeof line,
                   "%s: %d points, %s, %s %.3f px (nominal %.3f), length %.0f px, %zu segments, "
                   "ink ratio %.3f (nominal %.3f), %.1f s -> %s",
-                  std::string(style_name(ro.style)).c_str(), r.count,
+                  std::string(style_name(ro.connect.style)).c_str(), r.count,
                   r.preprocessed ? "pre-processed" : "not pre-processed",
                   dots ? "dot diameter" : "line width", r.ink.width, r.ink.nominal_width,
                   r.ink.length, r.ink.segments, r.ink.measured_ratio, r.ink.nominal_ratio,
                   seconds_since(start), args->output.c_str());
     summary(global, line);
     summary(global, plot_line);
-    warn_if_degenerate(global, r, ro.line_width > 0);
+    warn_if_degenerate(global, r, ro.ink.fixed_width > 0);
     if (args->evaluate) {
       EvalOptions eo;
       eo.point_count = r.count;

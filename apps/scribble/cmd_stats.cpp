@@ -6,8 +6,8 @@
 #include "cli.hpp"
 #include "plot_options.hpp"
 #include "scribble/error.hpp"
-#include "scribble/evaluate.hpp"
 #include "scribble/plot.hpp"
+#include "scribble/svg_read.hpp"
 
 namespace scribble::cli {
 

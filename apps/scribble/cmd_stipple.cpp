@@ -9,8 +9,8 @@
 #include "scribble/error.hpp"
 #include "scribble/pipeline.hpp"
 #include "scribble/points.hpp"
+#include "scribble/preprocess.hpp"
 #include "scribble/stipple.hpp"
-#include "scribble/tone.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
@@ -36,9 +36,9 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "tsp.svg");
   struct Args {
     std::string input, output, method = "cccvt", contrast;
-    ToneOptions tone;
+    PreprocessOptions tone;
     bool preprocess = false;
-    int count = 10000;
+    int count = StippleOptions{}.count;
     int iterations = -1;
     double dot_diameter = 0.0;
     std::uint64_t seed = 1;
@@ -47,14 +47,15 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
   cmd->add_option("-o,--output", args->output, "Output: .txt points, or .svg .eps .pdf .png dots")
       ->required();
-  auto* count = cmd->add_option("-n,--count", args->count, "Number of points (default 10000)");
+  auto* count = cmd->add_option("-n,--points", args->count,
+                                "Number of points (default " + std::to_string(args->count) + ")");
   cmd->add_option("--dot-diameter", args->dot_diameter,
                   "Dot diameter in input pixels; sets -n by equal ink (n pi D^2 / 4 = ink)")
       ->excludes(count);
   cmd->add_option("--method", args->method, "cccvt (default), wcvt or sample");
   cmd->add_flag("--preprocess,!--no-preprocess", args->preprocess,
                 "Apply the paper's tone pre-processing first (default: --no-preprocess)");
-  add_tone_options(*cmd, args->tone, args->contrast);
+  add_preprocess_options(*cmd, args->tone, args->contrast);
   cmd->add_option(
       "--iterations", args->iterations,
       "Lloyd iterations (default " + std::to_string(StippleOptions{}.max_iterations) + ")");

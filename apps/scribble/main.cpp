@@ -6,6 +6,7 @@
 
 #include "cli.hpp"
 #include "core/output_file.hpp"
+#include "option_flags.hpp"
 #include "scribble/error.hpp"
 #include "signals.hpp"
 
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     for (auto& run : runners) run();
     finish_stdout();
     return 0;
+  } catch (const scribble::OptionError& e) {
+    stop_watchdog();
+    std::cerr << "scribble: " << flag_for_field(e.field()) << ": " << printable(e.reason()) << '\n';
   } catch (const scribble::Error& e) {
     stop_watchdog();
     std::cerr << "scribble: " << printable(e.what()) << '\n';

@@ -2,8 +2,6 @@
 
 #include <cstdio>
 
-#include "scribble/error.hpp"
-#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble::cli {
@@ -54,6 +52,7 @@ PlotOptions plot_options(const PlotArgs& a) {
   PlotOptions po;
   if (!a.page.empty()) po.page = parse_page(a.page, a.landscape, a.margin_mm);
   po.width_mm = a.width_mm;
+  po.pen_width_mm = a.pen_width_mm;
   po.optimize = !a.no_optimize;
   po.speeds = a.speeds;
   po.validate();
@@ -62,9 +61,6 @@ PlotOptions plot_options(const PlotArgs& a) {
 
 WriteOptions validated_write_options(const PlotArgs& a) {
   plot_options(a);  // throws when invalid
-  if (!(a.pen_width_mm >= 0) || !(a.pen_width_mm <= limits::kMaxPhysicalMm)) {
-    throw Error("--pen-width", "must be a positive width in mm");
-  }
   WriteOptions wo;
   wo.width_mm = a.width_mm;
   wo.layer_split_length = a.layer_split_mm;
@@ -76,10 +72,9 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   return wo;
 }
 
-std::string finish_and_write(const Drawing& d, const PlotArgs& a, const std::string& path,
-                             Format format) {
+std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string& path,
+                       Format format) {
   WriteOptions wo = validated_write_options(a);
-  const PlotResult r = plot(d, plot_options(a));
   wo.width_mm = r.width_mm;
   wo.layer_split_length = a.layer_split_mm / r.mm_per_unit;
   write_drawing(r.drawing, path, format, wo);

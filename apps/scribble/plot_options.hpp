@@ -32,9 +32,9 @@ PlotOptions plot_options(const PlotArgs& args);
 // options they give. Throws Error naming the flag.
 WriteOptions validated_write_options(const PlotArgs& args);
 
-// The plot stage (placement, stroke optimisation, statistics), then writes the drawing and
-// returns a one-line report of pen lifts, drawn and travel length (mm) and plot time.
-std::string finish_and_write(const Drawing& drawing, const PlotArgs& args, const std::string& path,
-                             Format format);
+// Writes the plot stage's drawing and returns a one-line report of pen lifts, drawn and travel
+// length (mm) and plot time.
+std::string write_plot(const PlotResult& plotted, const PlotArgs& args, const std::string& path,
+                       Format format);
 
 }  // namespace scribble::cli

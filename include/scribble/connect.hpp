@@ -28,7 +28,7 @@ struct ConnectOptions {
 // Degenerate input (0-2 points, collinear, duplicates) gives the drawing that input defines:
 // no triangles means no Voronoi/cubes segments; Delaunay and MST of collinear points are the
 // path through them.
-// RD styles need the density (see render()); connect() throws Error("--style", ...) for them.
+// RD styles need the density (see render()); connect() throws OptionError("style", ...) for them.
 Drawing connect(const std::vector<Point>& points, double width, double height,
                 const ConnectOptions& options);
 

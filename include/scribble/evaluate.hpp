@@ -1,7 +1,7 @@
 // Tone evaluation: how faithfully a drawing reproduces a target darkness (docs/evaluate.md).
 // Render the drawing as ink coverage on the target's pixel grid, blur coverage and target
 // with the same Gaussian, compare: ink ratio, MAE, PSNR, SSIM, tone curve, tone exponent.
-// Also the synthetic test charts for measuring the tone law, and a reader for scribble SVGs.
+// The charts it is measured on are in chart.hpp, the reader for scribble SVGs in svg_read.hpp.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scribble/chart.hpp"
 #include "scribble/density.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/image.hpp"
@@ -16,14 +17,6 @@
 #include "scribble/raster.hpp"
 
 namespace scribble {
-
-// The tone of one patch of a patches chart: its darkness and the mean coverage inside it.
-// A patch with no pixels left after the inset has pixels = 0 and rendered = 0.
-struct PatchTone {
-  double target = 0.0;
-  double rendered = 0.0;
-  std::size_t pixels = 0;
-};
 
 // A fit of the tone law r = e^b d^gamma (see fit_tone_law). gamma, offset and r2 are NaN when fewer
 // than two distinct darknesses qualify.
@@ -50,12 +43,12 @@ struct EvalOptions {
   double raster_work = kDefaultRasterWork;  // the rasteriser's budget (RasterOptions::max_work)
   // The target is a patches chart (make_chart(kPatches, W, H)): also measure each patch,
   // trimmed by patch_inset pixels per side (-1 = ceil(h) when n is known, else 2), and fit
-  // gamma to the 16 patches (ToneReport::patches, patch_fit). Error("--patches", ...) if the
+  // gamma to the 16 patches (ToneReport::patches, patch_fit). OptionError("patches", ...) if the
   // target is not that chart.
   bool patches = false;
   int patch_inset = -1;
   ProgressCallback progress;  // optional; returning false cancels (throws Cancelled)
-  // Throws Error("--sigma" / "--points" / "--bins" / ..., ...) for out-of-range values.
+  // Throws OptionError naming the field (sigmas, point_count, bins, ...) when out of range.
   void validate() const;
 };
 
@@ -124,33 +117,6 @@ std::vector<double> gaussian_blur(const std::vector<double>& image, int width, i
 // Distinct vertices of all lines plus the dots: the default point count n of evaluate().
 int estimate_point_count(const Drawing& drawing);
 
-// ---- Test charts ---------------------------------------------------------------------------
-
-enum class ChartKind {
-  kRamp,     // darkness rises linearly left to right: d = (x + 1/2) / W at pixel column x
-  kPatches,  // 4 x 4 flat patches, darkness 0.05, 0.11, ..., 0.95 row by row, on white
-};
-
-// "ramp" | "patches"; throws Error("--kind", ...) otherwise.
-ChartKind parse_chart_kind(std::string_view name);
-std::string_view chart_kind_name(ChartKind kind);
-
-// A patch of the patches chart: pixels [x0, x1) x [y0, y1) all at `darkness`.
-struct ChartPatch {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  double darkness = 0.0;
-};
-
-// The 16 patches of a width x height patches chart. Margins and gaps (white) are 1/24 of the
-// smaller side, at least 1 pixel; a side too small for 4 patches of at least 1 pixel throws
-// Error("chart", ...).
-std::vector<ChartPatch> chart_patches(int width, int height);
-
-// Mean coverage inside each patch, inset by `inset` pixels on every side to keep clear of the
-// edges, where a blur or a drawing's connections mix neighbouring tones.
-std::vector<PatchTone> measure_patches(const Coverage& coverage,
-                                       const std::vector<ChartPatch>& patches, int inset);
-
 // Weighted least-squares fit of the power law r = e^b d^gamma to the pairs (target[i],
 // rendered[i]) with target >= floor and rendered >= 0, in the darkness domain itself (not
 // log-log, where a faint bin's few hundredths of stray ink would weigh as much as the whole
@@ -160,37 +126,5 @@ std::vector<PatchTone> measure_patches(const Coverage& coverage,
 // NaN when fewer than two distinct targets qualify or nothing was rendered.
 ToneFit fit_tone_law(const std::vector<double>& target, const std::vector<double>& rendered,
                      double floor, const std::vector<double>& weights = {});
-
-// A synthetic test image (grey = 1 - darkness). Sides 1..32768 and at most kDefaultMaxPixels
-// pixels, else Error("--width" / "--height", ...).
-Image make_chart(ChartKind kind, int width, int height);
-
-// ---- Reading drawings back -----------------------------------------------------------------
-
-// Reads an SVG written by scribble (a small, strict subset of SVG):
-//  - root <svg viewBox="minx miny W H"> (or unitless width/height) gives the frame;
-//  - <path d> with M m L l H h V v Z z (implicit repeats, compact numbers), <line>,
-//    <polyline>, <polygon> give polylines, stroked with stroke-width (attribute or style,
-//    inherited from <g>, user units or px/mm/cm/in/pt/pc); stroke="none" skips them;
-//  - <circle cx cy r> give dots (dot_diameter = 2r); fill="none" skips them;
-//  - transform= (matrix, translate, scale, rotate; similarities only) on any element;
-//  - hidden elements (display none), <defs>, <title>, <metadata>... are skipped; white or
-//    unfilled <rect> backgrounds are ignored.
-// All strokes must share one width and all dots one diameter (Drawing has one pen). Anything
-// else (curves, arcs, <use>, <image>, dark rects, malformed XML or numbers, files over 64 MiB,
-// over 16 M vertices) throws Error(path, "line N: reason"). Never crashes; memory is bounded
-// by a small multiple of the file size.
-Drawing read_svg_drawing(const std::string& path);
-// The same for SVG text in memory; `name` is used in error messages.
-Drawing parse_svg_drawing(std::string_view text, const std::string& name);
-
-// The drawing and its physical scale: millimetres per user unit when the root's width has a
-// physical unit (mm cm in pt pc), else 0.
-struct SvgFile {
-  Drawing drawing;
-  double mm_per_unit = 0.0;
-};
-SvgFile read_svg_file(const std::string& path);
-SvgFile parse_svg_file(std::string_view text, const std::string& name);
 
 }  // namespace scribble

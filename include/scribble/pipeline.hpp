@@ -8,16 +8,19 @@
 #include "scribble/density.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/image.hpp"
+#include "scribble/plot.hpp"
+#include "scribble/preprocess.hpp"
 #include "scribble/stipple.hpp"
-#include "scribble/tone.hpp"
 
 namespace scribble {
 
 struct InkOptions {
-  double target_ink = 0.0;   // pixel^2 the drawing must cover (the original image's sum d)
+  double target_ink = 0.0;   // pixel^2 the drawing must cover (render(): the image's sum d)
   double fixed_width = 0.0;  // > 0: use this line width / dot diameter and only report
   bool compensate = true;    // measure rasterised coverage and correct for overlaps
-  int supersample = 4;       // of the coverage measurement
+  int supersample = 4;       // of the coverage measurement, 1..16
+  // Throws OptionError naming the field for values out of range or not finite.
+  void validate() const;
 };
 
 struct InkReport {
@@ -35,27 +38,39 @@ struct InkReport {
 // A drawing with no length and no dots is left unchanged.
 InkReport apply_equal_ink(Drawing& drawing, const InkOptions& options);
 
-struct RenderOptions {
-  Style style = Style::kTsp;
-  int count = 5000;                // stipple points
-  std::optional<bool> preprocess;  // default: on for line styles, off for stipples
-  ToneOptions tone;
-  StippleOptions stipple;  // its count is overridden by `count`
-  // The tsp style's (ConnectOptions): kicks_per_point * n kicks, time as a cap.
-  TourOptions tour = ConnectOptions().tour;
-  double line_width = 0.0;  // > 0 fixes the width (pixels) instead of equal ink
-  // > 0: a pen of this width (pixels) is given, so the point count is solved instead: `count`
-  // is the first guess, and measured coverage(n) = sum(d) is solved by secant steps on
-  // log n (lines: coverage ~ sqrt(n); dots: ~ n), at most `pen_iterations` renders.
-  double pen_width = 0.0;
-  int pen_iterations = 5;
+// The pipeline's own loops around the stages.
+struct CalibrationOptions {
   // Tone calibration passes (0..10): after each render its tone is measured against the photo
   // (blurred at the point spacing), the tone curve inverted and the residual corrected
   // locally, and the image rendered again; the render closest to the photo is returned
   // (docs/pipeline.md). Each pass costs one more render; 0 is the paper's plain pipeline.
-  int calibrate = 2;
-  bool compensate = true;
+  int passes = 2;
+  // With a pen (PlotOptions::pen_width_mm > 0) the point count is solved instead of given:
+  // stipple.count is the first guess, and measured coverage(n) = sum(d) is solved by secant
+  // steps on log n (StyleInfo::ink_exponent), at most `pen_iterations` renders (1..20).
+  int pen_iterations = 5;
+  void validate() const;
+};
+
+// The whole job's options: each stage's own, composed. render() resolves what depends on
+// another stage once (the pre-processing default, the ink target, the pen in pixels, the
+// progress callback) and leaves everything else as given.
+struct RenderOptions {
+  // The paper's pre-processing; unset: the style's default (StyleInfo::preprocess).
+  std::optional<bool> preprocess;
+  PreprocessOptions preprocessing;
+  // stipple.count: the points (with a pen, the first guess); 5000 for a whole render.
+  StippleOptions stipple = StippleOptions{.count = 5000};
+  // connect.style is the drawing's style, density-division styles included (those divide the
+  // density instead of connecting stipples); connect.tour is the tsp style's solver.
+  ConnectOptions connect;
+  InkOptions ink;  // target_ink is set by render() (the image's ink)
+  // Placement on the page; plot.pen_width_mm > 0 gives a real pen, so the count is solved.
+  PlotOptions plot;
+  CalibrationOptions calibration;
+  // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N".
   ProgressCallback progress;
+  // Checks every stage's options (OptionError naming the field, as each stage's validate()).
   void validate() const;
 };
 
@@ -65,7 +80,8 @@ struct RenderResult {
   InkReport ink;
   double image_ink = 0.0;  // sum d of the original image
   bool preprocessed = false;
-  int count = 0;  // points (or rectangles) used; solved when pen_width is set
+  int count = 0;    // points (or rectangles) used; solved with a pen
+  PlotResult plot;  // `drawing` placed on the page and its strokes ordered, as it is written
 };
 
 RenderResult render(const Image& image, const RenderOptions& options);

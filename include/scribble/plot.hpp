@@ -45,7 +45,7 @@ struct Page {
 };
 
 // "a4", "a3", "a5", "letter", "legal", "tabloid" or "WxH" / "WxHmm" (millimetres);
-// landscape swaps the sides. Throws Error("--page", ...) otherwise.
+// landscape swaps the sides. Throws OptionError("page" or "margin_mm", ...) otherwise.
 Page parse_page(const std::string& name, bool landscape, double margin_mm);
 
 // Millimetres per drawing unit when `drawing` is placed on `page`.
@@ -73,10 +73,13 @@ struct PlotOptions {
   // page millimetres. Unset: it keeps its own units at `width_mm`.
   std::optional<Page> page;
   double width_mm = 0.0;  // without a page: physical width; <= 0 means 0.25 mm per unit
-  bool optimize = true;   // optimize_strokes: fewest pen lifts, shorter pen-up travel
+  // > 0: the pen's width in mm; the drawing is written with it (render() solves the point
+  // count so that this pen lays down the image's ink).
+  double pen_width_mm = 0.0;
+  bool optimize = true;  // optimize_strokes: fewest pen lifts, shorter pen-up travel
   PlotSpeeds speeds;
 
-  // Throws Error naming the flag (--width, --speed, --pen-lift) unless finite and in range.
+  // Throws OptionError naming the field unless every value is finite and in range.
   void validate() const;
 };
 

@@ -43,7 +43,7 @@ struct RasterOptions {
 };
 
 // Renders with Cairo (anti-aliased, round caps/joins), supersampled and box-filtered, region by
-// region (src/render/raster.cpp): memory is O(input + output), plus a few MB per Cairo call.
+// region (src/output/raster.cpp): memory is O(input + output), plus a few MB per Cairo call.
 // Output size is ceil(drawing.width * scale) x ceil(drawing.height * scale) unless
 // options.width/height say. Throws Error("raster", ...) for a raster over 10^9 pixels or 32767
 // a side, a non-finite coordinate, a pen over 10^6 samples wide, work over the budget, or when

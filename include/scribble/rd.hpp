@@ -40,7 +40,7 @@ Division divide(const DensityMap& density, int n);
 // left at defaults): rd-edges, every cut and the frame; rd-tree, a spanning tree, one link
 // across each cut between facing leaves; rd-maze, the cuts with one door where the tree
 // crosses each, a perfect maze; rd-loop, one closed non-self-intersecting curve around the
-// tree; rd-loop-round, the same with rounded corners. Throws Error("--style", ...) for a style
+// tree; rd-loop-round, the same with rounded corners. Throws OptionError("style", ...) for a style
 // of another family.
 Drawing rd_drawing(const Division& division, Style style);
 

@@ -17,7 +17,7 @@ enum class StippleMethod {
   kSample,  // density-proportional random placement only (the initialiser of the others)
 };
 
-// "cccvt" | "wcvt" | "sample"; throws Error("--method", ...) otherwise.
+// "cccvt" | "wcvt" | "sample"; throws OptionError("method", ...) otherwise.
 StippleMethod parse_stipple_method(std::string_view name);
 std::string_view stipple_method_name(StippleMethod method);
 
@@ -33,7 +33,7 @@ struct StippleOptions {
   int balance_passes = 4;
   std::uint64_t seed = 1;
   ProgressCallback progress;  // optional; returning false cancels (throws Cancelled)
-  // Throws Error("--<option>", ...) for out-of-range values.
+  // Throws OptionError naming the field (count, max_iterations, ...) when out of range.
   void validate() const;
 };
 

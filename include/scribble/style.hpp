@@ -48,7 +48,7 @@ struct StyleInfo {
 std::span<const StyleInfo> styles();
 const StyleInfo& style_info(Style style);
 
-// Style names as on the command line; parse_style throws Error("--style", ...) for unknown
+// Style names as on the command line; parse_style throws OptionError("style", ...) for unknown
 // names, listing the known ones.
 Style parse_style(std::string_view name);
 std::string_view style_name(Style style);

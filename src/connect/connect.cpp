@@ -150,9 +150,9 @@ Drawing connect(const std::vector<Point>& points, double width, double height,
   const Rect frame{0.0, 0.0, width, height};
   const Style style = options.style;
   if (style_info(style).family == StyleFamily::kDensityDivision) {
-    throw Error("--style", std::string(style_name(style)) +
-                               " divides the image itself and cannot connect given points "
-                               "(use scribble render)");
+    throw OptionError("style", std::string(style_name(style)) +
+                                   " divides the image itself and cannot connect given points "
+                                   "(use scribble render)");
   }
   if (style == Style::kStipples) {
     d.dots = points;

@@ -49,7 +49,7 @@ Style parse_style(std::string_view name) {
   for (const StyleInfo& s : kStyles) {
     if (s.name == name) return s.style;
   }
-  throw Error("--style", "unknown style '" + std::string(name) + "' (" + style_list() + ")");
+  throw OptionError("style", "unknown style '" + std::string(name) + "' (" + style_list() + ")");
 }
 
 std::string_view style_name(Style style) { return style_info(style).name; }

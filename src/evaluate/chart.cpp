@@ -1,5 +1,7 @@
 // Synthetic test charts for measuring the tone law (algorithms.md section 5): a linear ramp
 // and a 4 x 4 chart of flat patches on white, both with exactly known darkness.
+#include "scribble/chart.hpp"
+
 #include <algorithm>
 #include <string>
 
@@ -15,14 +17,15 @@ constexpr int kMaxSide = 32768;
 
 void check_size(int width, int height) {
   if (width < 1 || width > kMaxSide) {
-    throw Error("--width", "must be in 1.." + std::to_string(kMaxSide));
+    throw OptionError("width", "must be in 1.." + std::to_string(kMaxSide));
   }
   if (height < 1 || height > kMaxSide) {
-    throw Error("--height", "must be in 1.." + std::to_string(kMaxSide));
+    throw OptionError("height", "must be in 1.." + std::to_string(kMaxSide));
   }
   if (static_cast<std::size_t>(width) * static_cast<std::size_t>(height) > kDefaultMaxPixels) {
-    throw Error("--width", "chart of " + std::to_string(width) + "x" + std::to_string(height) +
-                               " is larger than " + std::to_string(kDefaultMaxPixels) + " pixels");
+    throw OptionError("width", "chart of " + std::to_string(width) + "x" + std::to_string(height) +
+                                   " is larger than " + std::to_string(kDefaultMaxPixels) +
+                                   " pixels");
   }
 }
 
@@ -41,7 +44,7 @@ void lay_out(int size, int m, std::vector<int>& starts, int& cell) {
 ChartKind parse_chart_kind(std::string_view name) {
   if (name == "ramp") return ChartKind::kRamp;
   if (name == "patches") return ChartKind::kPatches;
-  throw Error("--kind", "unknown chart '" + std::string(name) + "' (ramp, patches)");
+  throw OptionError("kind", "unknown chart '" + std::string(name) + "' (ramp, patches)");
 }
 
 std::string_view chart_kind_name(ChartKind kind) {

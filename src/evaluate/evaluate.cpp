@@ -15,6 +15,7 @@
 #include <string>
 
 #include "evaluate/blur.hpp"
+#include "scribble/chart.hpp"
 #include "scribble/error.hpp"
 
 namespace scribble {
@@ -30,30 +31,32 @@ std::string num(double v) {
 }  // namespace
 
 void EvalOptions::validate() const {
-  if (sigmas.size() > 64) throw Error("--sigma", "at most 64 sigmas");
+  if (sigmas.size() > 64) throw OptionError("sigmas", "at most 64 sigmas");
   for (double s : sigmas) {
     if (!std::isfinite(s) || s < 0.0 || s > 1e4) {
-      throw Error("--sigma", "must be a number in [0, 10000] pixels, got " + num(s));
+      throw OptionError("sigmas", "must be a number in [0, 10000] pixels, got " + num(s));
     }
   }
-  if (point_count < 0) throw Error("--points", "must be >= 0");
+  if (point_count < 0) throw OptionError("point_count", "must be >= 0");
   if (spacing_factors.empty() || spacing_factors.size() > 64) {
-    throw Error("spacing_factors", "need 1 to 64 factors");
+    throw OptionError("spacing_factors", "need 1 to 64 factors");
   }
   for (double f : spacing_factors) {
-    if (!std::isfinite(f) || f < 0.0 || f > 1e3) throw Error("spacing_factors", "out of range");
+    if (!std::isfinite(f) || f < 0.0 || f > 1e3)
+      throw OptionError("spacing_factors", "out of range");
   }
-  if (bins < 1 || bins > 1000) throw Error("--bins", "must be in 1..1000");
-  if (!(fit_floor > 0.0 && fit_floor < 1.0)) throw Error("fit_floor", "must be in (0, 1)");
+  if (bins < 1 || bins > 1000) throw OptionError("bins", "must be in 1..1000");
+  if (!(fit_floor > 0.0 && fit_floor < 1.0)) throw OptionError("fit_floor", "must be in (0, 1)");
   if (!(min_bin_fraction >= 0.0 && min_bin_fraction < 1.0)) {
-    throw Error("min_bin_fraction", "must be in [0, 1)");
+    throw OptionError("min_bin_fraction", "must be in [0, 1)");
   }
   if (!(ssim_window_sigma > 0.0 && ssim_window_sigma <= 100.0)) {
-    throw Error("ssim_window_sigma", "must be in (0, 100]");
+    throw OptionError("ssim_window_sigma", "must be in (0, 100]");
   }
-  if (supersample < 1 || supersample > 16) throw Error("--supersample", "must be in 1..16");
-  if (!(raster_work >= 0.0)) throw Error("raster_work", "must be >= 0");
-  if (patch_inset < -1 || patch_inset > 100000) throw Error("patch_inset", "must be -1 or >= 0");
+  if (supersample < 1 || supersample > 16) throw OptionError("supersample", "must be in 1..16");
+  if (!(raster_work >= 0.0)) throw OptionError("raster_work", "must be >= 0");
+  if (patch_inset < -1 || patch_inset > 100000)
+    throw OptionError("patch_inset", "must be -1 or >= 0");
 }
 
 namespace {
@@ -128,7 +131,7 @@ std::vector<double> resolve_sigmas(const EvalOptions& options, int width, int he
                                    ToneReport& report) {
   if (!options.sigmas.empty()) return options.sigmas;
   if (options.point_count <= 0) {
-    throw Error("--points", "no blur width: give sigmas or the point count n");
+    throw OptionError("point_count", "no blur width: give sigmas or the point count n");
   }
   report.point_count = options.point_count;
   report.spacing = std::sqrt(static_cast<double>(width) * height / options.point_count);
@@ -142,8 +145,9 @@ void measure_chart(const Coverage& coverage, const DensityMap& target, const Eva
                    ToneReport& report) {
   const int w = target.width(), h = target.height();
   const auto not_a_chart = [&] {
-    return Error("--patches", "the target is not a " + std::to_string(w) + "x" + std::to_string(h) +
-                                  " patches chart (scribble chart --kind " + "patches)");
+    return OptionError("patches", "the target is not a " + std::to_string(w) + "x" +
+                                      std::to_string(h) + " patches chart (scribble chart --kind " +
+                                      "patches)");
   };
   std::vector<ChartPatch> patches;
   try {

@@ -3,6 +3,8 @@
 // processing instructions, CDATA, a DOCTYPE without expansion); no entity is expanded and
 // nothing is allocated in proportion to anything but the file size, so hostile files
 // (billion laughs, deep nesting, huge numbers, truncation) end in Error(path, "line N: ...").
+#include "scribble/svg_read.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -18,7 +20,6 @@
 #include "core/output_file.hpp"
 #include "evaluate/svg_syntax.hpp"
 #include "scribble/error.hpp"
-#include "scribble/evaluate.hpp"
 #include "scribble/limits.hpp"
 
 namespace scribble {

@@ -22,7 +22,18 @@ double coverage_at(Drawing& d, bool dots, double w, int supersample) {
 
 }  // namespace
 
+void InkOptions::validate() const {
+  if (!(target_ink >= 0.0) || !std::isfinite(target_ink)) {
+    throw OptionError("target_ink", "must be an area >= 0 in pixel^2");
+  }
+  if (!(fixed_width >= 0.0) || !std::isfinite(fixed_width)) {
+    throw OptionError("fixed_width", "must be a positive number of pixels");
+  }
+  if (supersample < 1 || supersample > 16) throw OptionError("supersample", "must be in 1..16");
+}
+
 InkReport apply_equal_ink(Drawing& d, const InkOptions& o) {
+  o.validate();
   InkReport r;
   r.length = total_length(d);
   r.segments = segment_count(d);

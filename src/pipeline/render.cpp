@@ -14,28 +14,27 @@
 
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
-#include "scribble/limits.hpp"
 #include "scribble/pipeline.hpp"
 #include "scribble/rd.hpp"
 
 namespace scribble {
-void RenderOptions::validate() const {
-  if (count < 1 || static_cast<std::size_t>(count) > limits::kMaxPoints) {
-    throw Error("-n", "point count must be 1.." + std::to_string(limits::kMaxPoints) + ", got " +
-                          std::to_string(count));
-  }
-  if (!(line_width >= 0.0) || !std::isfinite(line_width)) {
-    throw Error("--line-width", "must be a positive number of pixels");
-  }
-  if (!(pen_width >= 0.0) || !std::isfinite(pen_width)) {
-    throw Error("--pen-width", "must be a positive width");
-  }
+void CalibrationOptions::validate() const {
+  if (passes < 0 || passes > 10) throw OptionError("passes", "must be 0..10 passes");
   if (pen_iterations < 1 || pen_iterations > 20) {
-    throw Error("--pen-iterations", "must be 1..20");
+    throw OptionError("pen_iterations", "must be 1..20");
   }
-  if (calibrate < 0 || calibrate > 10) throw Error("--calibrate", "must be 0..10 passes");
-  tone.validate();
-  tour.validate();
+}
+
+void RenderOptions::validate() const {
+  preprocessing.validate();
+  stipple.validate();
+  connect.tour.validate();
+  ink.validate();
+  plot.validate();
+  calibration.validate();
+  if (ink.fixed_width > 0.0 && plot.pen_width_mm > 0.0) {
+    throw OptionError("fixed_width", "cannot be combined with a pen width");
+  }
 }
 
 namespace {
@@ -242,40 +241,33 @@ void update_calibration(Calibration& cal, const ToneCheck& c, const DensityMap& 
 }
 
 DensityMap calibrated_density(const DensityMap& dark, const Calibration& cal, bool pre,
-                              const ToneOptions& tone) {
+                              const PreprocessOptions& preprocessing) {
   const DensityMap source = corrected(dark, cal.lut);
-  DensityMap density = pre ? preprocess(source, tone) : source;
+  DensityMap density = pre ? preprocess(source, preprocessing) : source;
   if (cal.local.empty()) return density;
   std::vector<double> v = density.values();
   for (std::size_t i = 0; i < v.size(); ++i) v[i] *= cal.local[i];
   return DensityMap(density.width(), density.height(), std::move(v));
 }
 
+// `options` resolved by render(): the style's pre-processing default, the ink target and the
+// pen in pixels (ink.fixed_width) are set, and so is every stage's progress callback.
 RenderResult render_once(const Image& image, const DensityMap& dark, const DensityMap& density,
                          const RenderOptions& options, int count) {
   RenderResult result;
   result.image_ink = dark.total();
   result.count = count;
-  result.preprocessed = options.preprocess.value_or(style_info(options.style).preprocess);
-  if (style_info(options.style).family == StyleFamily::kDensityDivision) {
-    result.drawing = rd_drawing(divide(density, count), options.style);
+  result.preprocessed = *options.preprocess;
+  const Style style = options.connect.style;
+  if (style_info(style).family == StyleFamily::kDensityDivision) {
+    result.drawing = rd_drawing(divide(density, count), style);
   } else {
     StippleOptions so = options.stipple;
     so.count = count;
-    so.progress = options.progress;
     result.stipples = stipple(density, so);
-    ConnectOptions co;
-    co.style = options.style;
-    co.tour = options.tour;
-    co.tour.progress = options.progress;
-    co.progress = options.progress;
-    result.drawing = connect(result.stipples.points, image.width, image.height, co);
+    result.drawing = connect(result.stipples.points, image.width, image.height, options.connect);
   }
-  InkOptions io;
-  io.target_ink = result.image_ink;
-  io.fixed_width = options.pen_width > 0 ? options.pen_width : options.line_width;
-  io.compensate = options.compensate;
-  result.ink = apply_equal_ink(result.drawing, io);
+  result.ink = apply_equal_ink(result.drawing, options.ink);
   return result;
 }
 
@@ -285,17 +277,17 @@ constexpr double kMaxPenPoints = 5e6;
 // One render at the options' count, or, with a pen width, the count solved for equal ink.
 RenderResult render_for_ink(const Image& image, const DensityMap& dark, const DensityMap& density,
                             const RenderOptions& options) {
-  RenderResult r = render_once(image, dark, density, options, options.count);
-  if (!(options.pen_width > 0.0)) return r;
+  RenderResult r = render_once(image, dark, density, options, options.stipple.count);
+  if (!(options.plot.pen_width_mm > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the style's power law coverage ~
   // n^alpha (StyleInfo::ink_exponent), then secant steps on log n.
   if (!(r.ink.measured_ratio > 0.0) && r.ink.nominal_width > 0.0) {
-    throw Error("--pen-width", "too thin for this drawing: it lays down no measurable ink");
+    throw OptionError("pen_width_mm", "too thin for this drawing: it lays down no measurable ink");
   }
   RenderResult best = r;
   double n_prev = r.count, ratio_prev = r.ink.measured_ratio;
-  double alpha = style_info(options.style).ink_exponent;
-  for (int it = 1; it < options.pen_iterations; ++it) {
+  double alpha = style_info(options.connect.style).ink_exponent;
+  for (int it = 1; it < options.calibration.pen_iterations; ++it) {
     if (std::abs(ratio_prev - 1.0) < 0.02 || !(ratio_prev > 0)) break;
     const double n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
     if (it == 1 && n_want > 2.0 * kMaxPenPoints) {
@@ -303,8 +295,8 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
       std::snprintf(why, sizeof why,
                     "too thin for this drawing: a %.3g px pen needs about %.2g points, more "
                     "than the limit of %.0f (use a wider pen or a smaller page)",
-                    options.pen_width, n_want, kMaxPenPoints);
-      throw Error("--pen-width", why);
+                    options.ink.fixed_width, n_want, kMaxPenPoints);
+      throw OptionError("pen_width_mm", why);
     }
     const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
@@ -321,47 +313,77 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
   return best;
 }
 
+// What depends on more than one stage, resolved once: see RenderOptions.
+RenderOptions resolved(const RenderOptions& options, const Image& image) {
+  RenderOptions o = options;
+  const Style style = o.connect.style;
+  o.preprocess = o.preprocess.value_or(style_info(style).preprocess);
+  if (o.plot.pen_width_mm > 0.0) {
+    o.ink.fixed_width = o.plot.pen_width_mm / plot_mm_per_unit(image.width, image.height, o.plot);
+    if (o.ink.fixed_width > std::max(image.width, image.height) / 4.0) {
+      throw OptionError("pen_width_mm", "is wider than a quarter of the drawing");
+    }
+  }
+  if (o.progress) {
+    o.stipple.progress = o.progress;
+    o.connect.progress = o.progress;
+    o.connect.tour.progress = o.progress;
+  }
+  return o;
+}
+
+// Render k of N reports its stages as "stipple k/N" (plain names without calibration).
+void label_progress(RenderOptions& o, const ProgressCallback& progress, int k, int renders) {
+  if (!progress || renders == 1) return;
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, " %d/%d", k, renders);
+  ProgressCallback labelled = [progress, tail = std::string(suffix)](const Progress& p) {
+    std::string stage(p.stage);
+    stage.append(tail);
+    return progress(Progress{stage, p.fraction});
+  };
+  o.stipple.progress = labelled;
+  o.connect.progress = labelled;
+  o.connect.tour.progress = labelled;
+}
+
+// Renders (with the calibration passes) and returns the render closest to the photo.
+RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptions opts) {
+  const bool pre = *opts.preprocess;
+  const int renders = opts.calibration.passes + 1;
+  const ProgressCallback progress = opts.progress;
+  Calibration cal;
+  label_progress(opts, progress, 1, renders);
+  RenderResult r =
+      render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+  if (renders == 1) return r;
+  // Keep the best render seen: a pass can overshoot where stipples rearrange.
+  const double ink_exponent = style_info(opts.connect.style).ink_exponent;
+  ToneCheck check = check_tone(r, dark);
+  RenderResult best = r;
+  double best_mae = check.mae();
+  opts.stipple.count = r.count;  // with a pen, the solved count is the next passes' first guess
+  for (int k = 2; k <= renders; ++k) {
+    update_calibration(cal, check, dark, ink_exponent);
+    label_progress(opts, progress, k, renders);
+    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+    check = check_tone(r, dark);  // the last render is only measured, not folded in
+    if (check.mae() < best_mae) best = r, best_mae = check.mae();
+  }
+  return best;
+}
+
 }  // namespace
 
 RenderResult render(const Image& image, const RenderOptions& options) {
   options.validate();
   const DensityMap dark = darkness(image);
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
-  if (options.pen_width > std::max(image.width, image.height) / 4.0) {
-    throw Error("--pen-width", "is wider than a quarter of the drawing");
-  }
-  const bool pre = options.preprocess.value_or(style_info(options.style).preprocess);
-  const int renders = options.calibrate + 1;
-  RenderOptions opts = options;
-  // Render k of N reports its stages as "stipple k/N" (plain names without calibration).
-  auto label_progress = [&](int k) {
-    if (!options.progress || renders == 1) return;
-    char suffix[32];
-    std::snprintf(suffix, sizeof suffix, " %d/%d", k, renders);
-    opts.progress = [&options, tail = std::string(suffix)](const Progress& p) {
-      std::string stage(p.stage);
-      stage.append(tail);
-      return options.progress(Progress{stage, p.fraction});
-    };
-  };
-  Calibration cal;
-  label_progress(1);
-  RenderResult r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
-  if (renders == 1) return r;
-  // Keep the best render seen: a pass can overshoot where stipples rearrange.
-  const double ink_exponent = style_info(options.style).ink_exponent;
-  ToneCheck check = check_tone(r, dark);
-  RenderResult best = r;
-  double best_mae = check.mae();
-  opts.count = r.count;  // with a pen, the solved count is the next passes' first guess
-  for (int k = 2; k <= renders; ++k) {
-    update_calibration(cal, check, dark, ink_exponent);
-    label_progress(k);
-    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.tone), opts);
-    check = check_tone(r, dark);  // the last render is only measured, not folded in
-    if (check.mae() < best_mae) best = r, best_mae = check.mae();
-  }
-  return best;
+  RenderOptions opts = resolved(options, image);
+  opts.ink.target_ink = dark.total();
+  RenderResult r = best_render(image, dark, opts);
+  r.plot = plot(r.drawing, opts.plot);
+  return r;
 }
 
 double estimate_memory(int width, int height, double points) {

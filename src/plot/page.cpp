@@ -38,16 +38,16 @@ Page parse_page(const std::string& name, bool landscape, double margin_mm) {
       page.height_mm = std::stod(s.substr(x + 1), &u2);
       if (u1 != x || u2 != s.size() - x - 1) throw std::invalid_argument("junk");
     } catch (const std::exception&) {
-      throw Error("--page",
-                  "expected a4, a3, a5, a2, letter, legal, tabloid or WxHmm, got '" + name + "'");
+      throw OptionError(
+          "page", "expected a4, a3, a5, a2, letter, legal, tabloid or WxHmm, got '" + name + "'");
     }
   }
   if (!(page.width_mm > 0 && page.height_mm > 0 && page.width_mm < 1e5 && page.height_mm < 1e5)) {
-    throw Error("--page", "sides must be positive and below 100 m");
+    throw OptionError("page", "sides must be positive and below 100 m");
   }
   if (landscape != (page.width_mm > page.height_mm)) std::swap(page.width_mm, page.height_mm);
   if (!(margin_mm >= 0) || 2 * margin_mm >= std::min(page.width_mm, page.height_mm)) {
-    throw Error("--margin", "must be at least 0 and leave room on the page");
+    throw OptionError("margin_mm", "must be at least 0 and leave room on the page");
   }
   page.margin_mm = margin_mm;
   return page;

@@ -29,14 +29,21 @@ PlotStats in_mm(PlotStats s, double mm_per_unit) {
 
 void PlotOptions::validate() const {
   if (!(width_mm >= 0.0) || !(width_mm <= limits::kMaxPhysicalMm)) {
-    throw Error("--width", "must be a physical width in mm (0.." +
-                               std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) + ")");
+    throw OptionError("width_mm", "must be a physical width in mm (0.." +
+                                      std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) +
+                                      ")");
   }
-  if (!positive_finite(speeds.draw_mm_per_s) || !positive_finite(speeds.travel_mm_per_s)) {
-    throw Error("--speed", "speeds must be positive");
+  if (!positive_finite(speeds.draw_mm_per_s)) {
+    throw OptionError("draw_mm_per_s", "must be a positive speed in mm/s");
+  }
+  if (!positive_finite(speeds.travel_mm_per_s)) {
+    throw OptionError("travel_mm_per_s", "must be a positive speed in mm/s");
+  }
+  if (!(pen_width_mm >= 0.0) || !(pen_width_mm <= limits::kMaxPhysicalMm)) {
+    throw OptionError("pen_width_mm", "must be a positive width in mm");
   }
   if (!(speeds.seconds_per_lift >= 0.0) || !std::isfinite(speeds.seconds_per_lift)) {
-    throw Error("--pen-lift", "must be a time in seconds >= 0");
+    throw OptionError("seconds_per_lift", "must be a time in seconds >= 0");
   }
 }
 
@@ -58,6 +65,10 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
   } else {
     r.drawing = drawing;
     r.mm_per_unit = plot_mm_per_unit(drawing.width, drawing.height, o);
+  }
+  if (o.pen_width_mm > 0.0) {
+    (r.drawing.lines.empty() ? r.drawing.dot_diameter : r.drawing.line_width) =
+        o.pen_width_mm / r.mm_per_unit;
   }
   r.width_mm = r.drawing.width * r.mm_per_unit;
   r.before = in_mm(plot_stats(r.drawing), r.mm_per_unit);

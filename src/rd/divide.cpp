@@ -35,7 +35,7 @@ Point Division::leaf_point(int leaf) const {
 
 Division divide(const DensityMap& density, int n) {
   if (n < 1 || static_cast<std::size_t>(n) > limits::kMaxPoints) {
-    throw Error("-n", "rectangle count must be 1.." + std::to_string(limits::kMaxPoints));
+    throw OptionError("count", "rectangle count must be 1.." + std::to_string(limits::kMaxPoints));
   }
   if (!(density.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   Division div;

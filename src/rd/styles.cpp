@@ -225,7 +225,8 @@ Polyline loop_drawing(const Division& d, const std::vector<RdLink>& links, bool 
 
 Drawing rd_drawing(const Division& d, Style style) {
   if (style_info(style).family != StyleFamily::kDensityDivision) {
-    throw Error("--style", std::string(style_name(style)) + " is not a recursive-division style");
+    throw OptionError("style",
+                      std::string(style_name(style)) + " is not a recursive-division style");
   }
   Drawing out;
   const Rect frame = d.nodes[0].rect;

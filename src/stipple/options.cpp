@@ -15,7 +15,7 @@ StippleMethod parse_stipple_method(std::string_view name) {
   if (name == "cccvt") return StippleMethod::kCccvt;
   if (name == "wcvt") return StippleMethod::kWcvt;
   if (name == "sample") return StippleMethod::kSample;
-  throw Error("--method", "unknown method '" + std::string(name) + "' (cccvt, wcvt, sample)");
+  throw OptionError("method", "unknown method '" + std::string(name) + "' (cccvt, wcvt, sample)");
 }
 
 std::string_view stipple_method_name(StippleMethod method) {
@@ -32,17 +32,17 @@ std::string_view stipple_method_name(StippleMethod method) {
 
 void StippleOptions::validate() const {
   if (count < 1 || static_cast<std::size_t>(count) > limits::kMaxPoints) {
-    throw Error("-n", "point count must be 1.." + std::to_string(limits::kMaxPoints) + ", got " +
-                          std::to_string(count));
+    throw OptionError("count", "point count must be 1.." + std::to_string(limits::kMaxPoints) +
+                                   ", got " + std::to_string(count));
   }
   if (max_iterations < 0 || max_iterations > 100000) {
-    throw Error("--iterations", "must be 0..100000, got " + std::to_string(max_iterations));
+    throw OptionError("max_iterations", "must be 0..100000, got " + std::to_string(max_iterations));
   }
   if (!(tolerance >= 0.0) || !(capacity_tolerance >= 0.0)) {
-    throw Error("--tolerance", "must be a non-negative number");
+    throw OptionError("tolerance", "must be a non-negative number");
   }
   if (balance_passes < 0 || balance_passes > 100) {
-    throw Error("--balance-passes", "must be 0..100, got " + std::to_string(balance_passes));
+    throw OptionError("balance_passes", "must be 0..100, got " + std::to_string(balance_passes));
   }
 }
 
@@ -52,12 +52,12 @@ double dot_diameter_for_count(double ink, double count) {
 
 int count_for_dot_diameter(double ink, double diameter) {
   if (!(diameter > 0.0) || !std::isfinite(diameter)) {
-    throw Error("--dot-diameter", "must be a positive number");
+    throw OptionError("dot_diameter", "must be a positive number");
   }
   const double n = std::round(ink / (std::numbers::pi * diameter * diameter / 4.0));
   if (n > static_cast<double>(limits::kMaxPoints)) {
-    throw Error("--dot-diameter",
-                "too small: more than " + std::to_string(limits::kMaxPoints) + " dots");
+    throw OptionError("dot_diameter",
+                      "too small: more than " + std::to_string(limits::kMaxPoints) + " dots");
   }
   return std::max(1, static_cast<int>(n));
 }

@@ -7,11 +7,11 @@ namespace scribble {
 
 void TourOptions::validate() const {
   if (!(time_limit >= 0.0) || !std::isfinite(time_limit) || time_limit > 1e6) {
-    throw Error("--time", "must be a number of seconds in [0, 1e6]");
+    throw OptionError("time_limit", "must be a number of seconds in [0, 1e6]");
   }
-  if (max_kicks < -1) throw Error("--kicks", "must be -1 (no limit) or a count >= 0");
+  if (max_kicks < -1) throw OptionError("max_kicks", "must be -1 (no limit) or a count >= 0");
   if (!(kicks_per_point >= 0.0) || kicks_per_point > 1e6) {
-    throw Error("kicks_per_point", "must be a number in [0, 1e6]");
+    throw OptionError("kicks_per_point", "must be a number in [0, 1e6]");
   }
 }
 

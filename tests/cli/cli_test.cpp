@@ -13,9 +13,9 @@
 #include <string>
 
 #include "cli/run.hpp"
-#include "scribble/evaluate.hpp"
 #include "scribble/image.hpp"
 #include "scribble/style.hpp"
+#include "scribble/svg_read.hpp"
 #include "support/synthetic.hpp"
 
 namespace {
@@ -156,7 +156,7 @@ TEST_F(CliTest, SameSeedGivesByteIdenticalOutput) {
 
 TEST_F(CliTest, RenderErrorsLeaveNoFile) {
   expect_error(scribble("render -o " + path("x.svg") + " --style nope", dir_), "--style");
-  expect_error(scribble("render -o " + path("x.svg") + " -n 0", dir_), "-n");
+  expect_error(scribble("render -o " + path("x.svg") + " -n 0", dir_), "--points");
   expect_error(scribble("render -o " + path("x.doc"), dir_), "unknown output format");
   expect_no_leftovers();
 }

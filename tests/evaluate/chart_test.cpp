@@ -1,10 +1,11 @@
 // Test charts: known darkness everywhere.
+#include "scribble/chart.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "scribble/error.hpp"
-#include "scribble/evaluate.hpp"
 
 namespace scribble {
 namespace {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "scribble/chart.hpp"
 #include "scribble/error.hpp"
 #include "support/synthetic.hpp"
 

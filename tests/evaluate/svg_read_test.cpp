@@ -1,4 +1,6 @@
 // Reading scribble SVGs back: the subset round-trips, anything else is a clear Error.
+#include "scribble/svg_read.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>

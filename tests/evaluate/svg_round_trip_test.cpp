@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "render/encode.hpp"
-#include "scribble/evaluate.hpp"
+#include "output/encode.hpp"
 #include "scribble/plot.hpp"
+#include "scribble/svg_read.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble {

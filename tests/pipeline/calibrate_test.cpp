@@ -28,9 +28,9 @@ Measured measure(const RenderResult& r, const Image& image) {
 
 RenderOptions options(Style style, int calibrate) {
   RenderOptions o;
-  o.style = style;
-  o.count = 1200;
-  o.calibrate = calibrate;
+  o.connect.style = style;
+  o.stipple.count = 1200;
+  o.calibration.passes = calibrate;
   o.stipple.max_iterations = 10;
   return o;
 }
@@ -61,7 +61,7 @@ TEST(Calibrate, HelpsOnAPhotoAndNeverReturnsAWorseRender) {
 TEST(Calibrate, IsDeterministic) {
   const Image ramp = test::ramp_image(128, 96, 0.1, 0.9);
   RenderOptions o = options(Style::kCubes, 1);
-  o.count = 500;
+  o.stipple.count = 500;
   const RenderResult a = render(ramp, o), b = render(ramp, o);
   ASSERT_EQ(a.drawing.lines.size(), b.drawing.lines.size());
   for (std::size_t i = 0; i < a.drawing.lines.size(); ++i) {

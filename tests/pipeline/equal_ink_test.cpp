@@ -95,20 +95,24 @@ TEST(EqualInk, UnreachableTargetsStopAtTheClosestWidth) {
   EXPECT_EQ(apply_equal_ink(empty, o).width, 0.0);  // nothing to widen: unchanged
 }
 
-// A pen given in pixels: render solves the point count so the measured ink is the image's.
+// A pen given (1.2 px at the default 0.25 mm per pixel): render solves the point count so the
+// measured ink is the image's.
 TEST(PenSolve, ConvergesWithinTwoPercent) {
   const Image image = test::ramp_image(160, 120, 0.1, 0.9);
   for (Style style : {Style::kDelaunay, Style::kStipples, Style::kRdEdges}) {
     RenderOptions o;
-    o.style = style;
-    o.count = 300;  // a poor first guess on purpose
-    o.pen_width = 1.2;
-    o.calibrate = 0;
+    o.connect.style = style;
+    o.stipple.count = 300;  // a poor first guess on purpose
+    o.plot.pen_width_mm = 0.3;
+    o.calibration.passes = 0;
     o.stipple.max_iterations = 5;
     const RenderResult r = render(image, o);
     SCOPED_TRACE(std::string(style_name(style)));
     EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
-    EXPECT_DOUBLE_EQ(r.ink.width, 1.2);  // the pen is not widened: n is solved instead
+    EXPECT_NEAR(r.ink.width, 1.2, 1e-12);  // the pen is not widened: n is solved instead
+    const Drawing& out = r.plot.drawing;   // as written: the pen's width in millimetres
+    EXPECT_NEAR((out.lines.empty() ? out.dot_diameter : out.line_width) * r.plot.mm_per_unit, 0.3,
+                1e-12);
     EXPECT_NE(r.count, 300);
   }
 }

@@ -9,14 +9,14 @@
 #include <numeric>
 #include <random>
 
-#include "scribble/tone.hpp"
+#include "scribble/preprocess.hpp"
 #include "support/synthetic.hpp"
 
 namespace scribble {
 namespace {
 
 DensityMap camera_density(double contrast) {
-  return preprocess(darkness(sample_image()), ToneOptions{contrast, 2.0});
+  return preprocess(darkness(sample_image()), PreprocessOptions{contrast, 2.0});
 }
 
 DensityMap noisy_density(int w, int h, unsigned seed) {

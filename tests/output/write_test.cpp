@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "render/encode.hpp"
-#include "render/number_format.hpp"
+#include "output/encode.hpp"
+#include "output/number_format.hpp"
 #include "scribble/error.hpp"
 #include "support/synthetic.hpp"
 
@@ -61,31 +61,31 @@ TEST(Write, NumbersAreValidDecimalsAtAnyMagnitude) {
   EXPECT_THROW(detail::append_number(s, HUGE_VAL, 2), Error);
 }
 
-TEST(Write, OptionsOutOfRangeAreRefusedNamingTheFlag) {
+TEST(Write, OptionsOutOfRangeAreRefusedNamingTheField) {
   struct Case {
-    const char* flag;
+    const char* field;
     std::function<void(WriteOptions&)> set;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<Case> cases = {
-      {"--width", [](WriteOptions& o) { o.width_mm = 1e300; }},
-      {"--width", [nan](WriteOptions& o) { o.width_mm = nan; }},
-      {"--width", [](WriteOptions& o) { o.width_mm = -1.0; }},
-      {"--gcode-feed", [](WriteOptions& o) { o.gcode_feed = -5.0; }},
-      {"--gcode-feed", [](WriteOptions& o) { o.gcode_feed = 0.0; }},
-      {"--gcode-feed", [nan](WriteOptions& o) { o.gcode_feed = nan; }},
-      {"--gcode-travel-feed", [](WriteOptions& o) { o.gcode_travel_feed = HUGE_VAL; }},
-      {"--gcode-pen-up", [](WriteOptions& o) { o.gcode_pen_up = "G0 Z2\nM30"; }},
-      {"--gcode-pen-down", [](WriteOptions& o) { o.gcode_pen_down = "G1\x1b"; }},
-      {"--layer-split-length", [nan](WriteOptions& o) { o.layer_split_length = nan; }},
-      {"--bbox", [](WriteOptions& o) { o.bbox[2] = 1e300; }},
+      {"width_mm", [](WriteOptions& o) { o.width_mm = 1e300; }},
+      {"width_mm", [nan](WriteOptions& o) { o.width_mm = nan; }},
+      {"width_mm", [](WriteOptions& o) { o.width_mm = -1.0; }},
+      {"gcode_feed", [](WriteOptions& o) { o.gcode_feed = -5.0; }},
+      {"gcode_feed", [](WriteOptions& o) { o.gcode_feed = 0.0; }},
+      {"gcode_feed", [nan](WriteOptions& o) { o.gcode_feed = nan; }},
+      {"gcode_travel_feed", [](WriteOptions& o) { o.gcode_travel_feed = HUGE_VAL; }},
+      {"gcode_pen_up", [](WriteOptions& o) { o.gcode_pen_up = "G0 Z2\nM30"; }},
+      {"gcode_pen_down", [](WriteOptions& o) { o.gcode_pen_down = "G1\x1b"; }},
+      {"layer_split_length", [nan](WriteOptions& o) { o.layer_split_length = nan; }},
+      {"bbox", [](WriteOptions& o) { o.bbox[2] = 1e300; }},
   };
   const std::string dir = test::temp_dir();
   for (const Case& c : cases) {
     WriteOptions o;
     c.set(o);
-    SCOPED_TRACE(c.flag);
-    EXPECT_EQ(error_of([&] { o.validate(); }).rfind(c.flag, 0), 0u);
+    SCOPED_TRACE(c.field);
+    EXPECT_EQ(error_of([&] { o.validate(); }).rfind(std::string(c.field) + ": ", 0), 0u);
     for (Format f : kVector) {
       EXPECT_NE(error_of([&] { write_drawing(square(100), dir + "/out", f, o); }), "");
     }

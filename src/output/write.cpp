@@ -11,9 +11,9 @@
 #include <numbers>
 
 #include "core/output_file.hpp"
-#include "render/cairo_paint.hpp"
-#include "render/encode.hpp"
-#include "render/number_format.hpp"
+#include "output/cairo_paint.hpp"
+#include "output/encode.hpp"
+#include "output/number_format.hpp"
 #include "scribble/error.hpp"
 #include "scribble/image.hpp"
 #include "scribble/limits.hpp"
@@ -299,32 +299,32 @@ void WriteOptions::validate() const {
   const std::string mm_range =
       " (0.." + std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) + " mm)";
   if (!finite_in(width_mm, 0.0, limits::kMaxPhysicalMm)) {
-    throw Error("--width", "must be a physical width in mm" + mm_range);
+    throw OptionError("width_mm", "must be a physical width in mm" + mm_range);
   }
   if (!finite_in(layer_split_length, 0.0, HUGE_VAL)) {
-    throw Error("--layer-split-length", "must be a length >= 0");
+    throw OptionError("layer_split_length", "must be a length >= 0");
   }
   if (!(png_scale > 0.0) || !std::isfinite(png_scale)) {
     throw Error("png scale", "must be a positive number");
   }
   for (double b : bbox) {
     if (!finite_in(b, -limits::kMaxCoordinate, limits::kMaxCoordinate)) {
-      throw Error("--bbox", "coordinates must be finite and within +-1e9");
+      throw OptionError("bbox", "coordinates must be finite and within +-1e9");
     }
   }
   const std::string feed_range =
       "must be in (0, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
   if (!(gcode_feed > 0.0) || !(gcode_feed <= limits::kMaxFeed)) {
-    throw Error("--gcode-feed", feed_range);
+    throw OptionError("gcode_feed", feed_range);
   }
   if (!(gcode_travel_feed > 0.0) || !(gcode_travel_feed <= limits::kMaxFeed)) {
-    throw Error("--gcode-travel-feed", feed_range);
+    throw OptionError("gcode_travel_feed", feed_range);
   }
   if (!one_printable_line(gcode_pen_up)) {
-    throw Error("--gcode-pen-up", "must be one line of printable text");
+    throw OptionError("gcode_pen_up", "must be one line of printable text");
   }
   if (!one_printable_line(gcode_pen_down)) {
-    throw Error("--gcode-pen-down", "must be one line of printable text");
+    throw OptionError("gcode_pen_down", "must be one line of printable text");
   }
 }
 

@@ -1,4 +1,4 @@
-#include "render/cairo_paint.hpp"
+#include "output/cairo_paint.hpp"
 
 #include <numbers>
 

@@ -43,7 +43,7 @@
 #include <string>
 #include <utility>
 
-#include "render/raster_geometry.hpp"
+#include "output/raster_geometry.hpp"
 #include "scribble/error.hpp"
 
 namespace scribble {

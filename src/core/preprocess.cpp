@@ -1,7 +1,7 @@
 // The paper's pre-processing: contrast map to [1, K], power E (= 2: squaring), rescale to
 // [0, 1]; and 8-bit export with Floyd-Steinberg error diffusion (serpentine), without which
 // light tones round to white (10/255 squared is 0.4/255).
-#include "scribble/tone.hpp"
+#include "scribble/preprocess.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,22 +10,22 @@
 
 namespace scribble {
 
-void ToneOptions::validate() const {
+void PreprocessOptions::validate() const {
   if (std::isnan(contrast) || contrast < 1.0) {
-    throw Error("--contrast", "must be at least 1 (or inf), got " + std::to_string(contrast));
+    throw OptionError("contrast", "must be at least 1 (or inf), got " + std::to_string(contrast));
   }
   if (!std::isfinite(exponent) || exponent <= 0.0 || exponent > 16.0) {
-    throw Error("--exponent", "must be in (0, 16], got " + std::to_string(exponent));
+    throw OptionError("exponent", "must be in (0, 16], got " + std::to_string(exponent));
   }
 }
 
-double tone_map(double d, const ToneOptions& o) {
+double tone_map(double d, const PreprocessOptions& o) {
   d = std::clamp(d, 0.0, 1.0);
   const double t = std::isinf(o.contrast) ? d : (1.0 + (o.contrast - 1.0) * d) / o.contrast;
   return std::pow(t, o.exponent);
 }
 
-DensityMap preprocess(const DensityMap& dark, const ToneOptions& options) {
+DensityMap preprocess(const DensityMap& dark, const PreprocessOptions& options) {
   options.validate();
   std::vector<double> p(dark.values().size());
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = tone_map(dark.values()[i], options);

@@ -1,0 +1,53 @@
+// Library option fields (OptionError::field) and the flags that set them.
+#include "option_flags.hpp"
+
+#include <array>
+
+namespace scribble::cli {
+
+std::span<const OptionFlag> option_flags() {
+  static constexpr std::array<OptionFlag, 32> kFlags{{
+      {"style", "--style", "render"},
+      {"method", "--method", "stipple"},
+      {"count", "--points", "stipple"},
+      {"max_iterations", "--iterations", "stipple"},
+      {"contrast", "--contrast", "preprocess"},
+      {"exponent", "--exponent", "preprocess"},
+      {"time_limit", "--time", "tsp"},
+      {"max_kicks", "--kicks", "tsp"},
+      {"fixed_width", "--line-width", "render"},
+      {"passes", "--calibrate", "render"},
+      {"dot_diameter", "--dot-diameter", "stipple"},
+      {"page", "--page", "render"},
+      {"margin_mm", "--margin", "render"},
+      {"width_mm", "--width", "render"},
+      {"pen_width_mm", "--pen-width", "render"},
+      {"draw_mm_per_s", "--speed", "render"},
+      {"travel_mm_per_s", "--travel-speed", "render"},
+      {"seconds_per_lift", "--pen-lift", "render"},
+      {"layer_split_length", "--layer-split-length", "render"},
+      {"gcode_feed", "--gcode-feed", "render"},
+      {"gcode_travel_feed", "--gcode-travel-feed", "render"},
+      {"gcode_pen_up", "--gcode-pen-up", "render"},
+      {"gcode_pen_down", "--gcode-pen-down", "render"},
+      {"bbox", "--bbox", "connect"},
+      {"sigmas", "--sigma", "evaluate"},
+      {"point_count", "--points", "evaluate"},
+      {"bins", "--bins", "evaluate"},
+      {"supersample", "--supersample", "evaluate"},
+      {"patches", "--patches", "evaluate"},
+      {"kind", "--kind", "chart"},
+      {"width", "--width", "chart"},
+      {"height", "--height", "chart"},
+  }};
+  return kFlags;
+}
+
+std::string_view flag_for_field(std::string_view field) {
+  for (const OptionFlag& f : option_flags()) {
+    if (f.field == field) return f.flag;
+  }
+  return field;
+}
+
+}  // namespace scribble::cli
