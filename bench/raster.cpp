@@ -8,10 +8,6 @@
 //   bench_raster [max_vertices]   (default 5000000)
 #include "scribble/raster.hpp"
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,6 +17,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
+#include "support/process.hpp"
 
 namespace {
 
@@ -65,11 +62,6 @@ Drawing make(const Row& row) {
   return d;
 }
 
-double cpu_seconds(const rusage& ru) {
-  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-}
-
 void run(const Row& row) {
   const Drawing d = make(row);
   std::string predicted = "?";
@@ -82,8 +74,7 @@ void run(const Row& row) {
     const auto at = why.find("about ");
     if (at != std::string::npos) predicted = why.substr(at + 6, why.find(' ', at + 6) - at - 6);
   }
-  rusage before{};
-  getrusage(RUSAGE_SELF, &before);
+  const rusage before = bench::usage();
   const auto t0 = std::chrono::steady_clock::now();
   std::string outcome = "ok";
   double ink = 0.0;
@@ -93,11 +84,11 @@ void run(const Row& row) {
     outcome = e.reason().substr(0, 40) + "...";
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
+  const rusage ru = bench::usage();
   std::printf("| %-18s | %9d | %5.2f | %9s | %7.2f | %7.2f | %7.0f | %9.0f | %s |\n", row.name,
-              row.vertices, row.pen, predicted.c_str(), s, cpu_seconds(ru) - cpu_seconds(before),
-              static_cast<double>(ru.ru_maxrss) / 1024.0, ink, outcome.c_str());
+              row.vertices, row.pen, predicted.c_str(), s,
+              bench::cpu_seconds(ru) - bench::cpu_seconds(before), bench::peak_rss_mb(ru), ink,
+              outcome.c_str());
   std::fflush(stdout);
 }
 
@@ -121,14 +112,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   for (const Row& row : rows) {
     if (row.vertices > max_vertices) continue;
-    const pid_t pid = fork();  // a fresh process per row, so that peak RSS is per row
-    if (pid == 0) {
-      run(row);
-      std::_Exit(0);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::printf("| %s failed |\n", row.name);
+    bench::run_isolated(row.name, [&] { run(row); });
   }
   return 0;
 }

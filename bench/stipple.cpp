@@ -6,10 +6,6 @@
 // Goals from issue 3: 10,000 cccvt points on camera.png <= 2 s; 100,000 on 2048^2 <= 60 s.
 #include "scribble/stipple.hpp"
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +15,7 @@
 
 #include "scribble/density.hpp"
 #include "scribble/image.hpp"
+#include "support/process.hpp"
 
 namespace {
 
@@ -60,15 +57,12 @@ void run(const Row& row) {
   const auto t0 = std::chrono::steady_clock::now();
   const StippleResult r = stipple(density, o);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  const double cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                     1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  const rusage ru = bench::usage();
   std::printf(
       "| %7d | %4dx%-4d | %-6s | %5d | %8.2f | %8.2f | %9.2e | %8.5f | %9.4f | %8.4f | %7.0f |\n",
       row.n, density.width(), density.height(),
-      std::string(stipple_method_name(row.method)).c_str(), r.iterations, s, cpu, r.capacity_spread,
-      r.capacity_max, r.voronoi_spread, r.voronoi_max, static_cast<double>(ru.ru_maxrss) / 1024.0);
+      std::string(stipple_method_name(row.method)).c_str(), r.iterations, s, bench::cpu_seconds(ru),
+      r.capacity_spread, r.capacity_max, r.voronoi_spread, r.voronoi_max, bench::peak_rss_mb(ru));
   std::fflush(stdout);
 }
 
@@ -88,14 +82,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   for (const Row& row : rows) {
     if (row.n > max_n) continue;
-    const pid_t pid = fork();  // a fresh process per row, so that peak RSS is per row
-    if (pid == 0) {
-      run(row);
-      std::_Exit(0);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::printf("| %d failed |\n", row.n);
+    bench::run_isolated(std::to_string(row.n).c_str(), [&] { run(row); });
   }
   return 0;
 }

@@ -12,8 +12,6 @@
 // Prints a Markdown table. Single-threaded; the time is wall time of the whole solve.
 #include "scribble/tsp.hpp"
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +23,7 @@
 #include <vector>
 
 #include "scribble/error.hpp"
+#include "support/process.hpp"
 
 namespace {
 
@@ -66,11 +65,7 @@ std::vector<scribble::Point> random_clustered(int n, std::uint64_t seed) {
   return p;
 }
 
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
-}
+double cpu_seconds() { return scribble::bench::cpu_seconds(scribble::bench::usage()); }
 
 }  // namespace
 

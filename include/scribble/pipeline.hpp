@@ -60,7 +60,11 @@ struct RenderOptions {
   std::optional<bool> preprocess;
   PreprocessOptions preprocessing;
   // stipple.count: the points (with a pen, the first guess); 5000 for a whole render.
-  StippleOptions stipple = StippleOptions{.count = 5000};
+  StippleOptions stipple = [] {
+    StippleOptions o;
+    o.count = 5000;
+    return o;
+  }();
   // connect.style is the drawing's style, density-division styles included (those divide the
   // density instead of connecting stipples); connect.tour is the tsp style's solver.
   ConnectOptions connect;

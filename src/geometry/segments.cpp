@@ -9,29 +9,16 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "geometry/clip.hpp"
 #include "geometry/union_find.hpp"
 
 namespace scribble::detail {
 
 bool clip_segment(Segment& s, const Rect& f) {
   double t0 = 0.0, t1 = 1.0;
-  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {s.a.x - f.x0, f.x1 - s.a.x, s.a.y - f.y0, f.y1 - s.a.y};
-  for (int k = 0; k < 4; ++k) {
-    if (p[k] == 0.0) {
-      if (q[k] < 0.0) return false;
-      continue;
-    }
-    const double t = q[k] / p[k];
-    if (p[k] < 0.0) {
-      t0 = std::max(t0, t);
-    } else {
-      t1 = std::min(t1, t);
-    }
-    if (t0 > t1) return false;
-  }
+  if (!clip_parameters(s.a, s.b, f, t0, t1)) return false;
   const Point a = s.a;
+  const double dx = s.b.x - a.x, dy = s.b.y - a.y;
   s.a = {a.x + t0 * dx, a.y + t0 * dy};
   s.b = {a.x + t1 * dx, a.y + t1 * dy};
   return t1 > t0;

@@ -56,8 +56,7 @@ double Coverage::total() const {
 
 namespace {
 
-using detail::Box;
-using detail::clip;
+using detail::clip_parameters;
 using detail::lerp;
 using detail::Region;
 using detail::Segments;
@@ -206,11 +205,11 @@ class Renderer {
     // Regions are cut until they hold at most a call's worth, so leaves hold about half that.
     const double leaf = std::clamp(side * std::sqrt(calls / (2.0 * n)), 1.0 * kMinRegion, side);
     const double e = line_r_ + kMargin, setup = edges_per_piece(line_r_);
-    const Box box = region.grown(e);
+    const Rect box = region.grown(e);
     double work = 0.0, ink = 0.0, t0, t1;
     for (std::uint32_t g : mine_l) {
       const auto [a, b] = segment(g);
-      if (!clip(a, b, box, t0, t1)) continue;
+      if (!clip_parameters(a, b, box, t0, t1)) continue;
       const Point p = lerp(a, b, t0), q = lerp(a, b, t1);
       const double lx = std::abs(q.x - p.x), ly = std::abs(q.y - p.y);
       const double rows = std::min(ly + 2.0 * line_r_, 1.0 * region.h);
@@ -260,7 +259,7 @@ class Renderer {
   Items select(const Region& region, const Items& from, double r, Get&& get) const {
     Items out;
     if (from.empty()) return out;
-    const Box box = region.grown(r + kMargin);
+    const Rect box = region.grown(r + kMargin);
     double t0, t1;
     for (std::uint32_t i : from) {
       const auto [a, b] = get(i);
@@ -268,7 +267,7 @@ class Renderer {
       const auto [y0, y1] = std::minmax(a.y, b.y);
       if (x1 < box.x0 || x0 > box.x1 || y1 < box.y0 || y0 > box.y1) continue;
       const bool inside = x0 >= box.x0 && x1 <= box.x1 && y0 >= box.y0 && y1 <= box.y1;
-      if (inside || clip(a, b, box, t0, t1)) out.push_back(i);
+      if (inside || clip_parameters(a, b, box, t0, t1)) out.push_back(i);
     }
     return out;
   }
@@ -284,12 +283,12 @@ class Renderer {
     const double calls = static_cast<double>(std::min(line_call_, dot_call_));
     if (calls * std::max(most, std::numbers::pi * dot_r_ * dot_r_) < need) return false;
     // The lines' ink, estimated from an even sample of at most 256 of them.
-    const Box box = region.grown(0.0);
+    const Rect box = region.grown(0.0);
     double ink = 0.0, t0, t1;
     const std::size_t every = lines.size() / 256 + 1;
     for (std::size_t k = 0; k < lines.size(); k += every) {
       const auto [a, b] = segment(lines[k]);
-      if (clip(a, b, box, t0, t1)) ink += 2.0 * line_r_ * (t1 - t0) * distance(a, b);
+      if (clip_parameters(a, b, box, t0, t1)) ink += 2.0 * line_r_ * (t1 - t0) * distance(a, b);
     }
     ink *=
         static_cast<double>(lines.size()) / static_cast<double>((lines.size() + every - 1) / every);
@@ -322,7 +321,7 @@ class Renderer {
     if (lines.empty()) return false;
     cairo_t* c = surface.cr();
     cairo_set_line_width(c, 2.0 * line_r_);
-    const Box box = region.grown(line_r_ + kMargin);
+    const Rect box = region.grown(line_r_ + kMargin);
     const double setup = edges_per_piece(line_r_);
     std::size_t in_call = 0, open = 0;
     bool has_open = false;  // the path ends at the unclipped end of segment `open`
@@ -331,7 +330,7 @@ class Renderer {
       const std::uint32_t g = lines[k];
       const auto [a, b] = segment(g);
       double t0, t1;
-      if (!clip(a, b, box, t0, t1)) continue;
+      if (!clip_parameters(a, b, box, t0, t1)) continue;
       const Point p = surface.local(lerp(a, b, t0)), q = surface.local(lerp(a, b, t1));
       if (!(has_open && in_call > 0 && g == open + 1 && g != segs_.first(line_) && t0 == 0.0)) {
         cairo_move_to(c, p.x, p.y);
@@ -361,7 +360,7 @@ class Renderer {
   void draw_dots(Surface& surface, const Region& region, const Items& dots, std::size_t step) {
     if (dots.empty()) return;
     cairo_t* c = surface.cr();
-    const Box box = region.grown(dot_r_ + kMargin);
+    const Rect box = region.grown(dot_r_ + kMargin);
     const double cost = std::min(2.0 * dot_r_, 1.0 * region.h) + edges_per_piece(dot_r_);
     std::size_t in_call = 0;
     for (std::size_t k = 0; k < dots.size(); k += step) {
@@ -410,10 +409,10 @@ double radius(double diameter, double k, bool any, const char* what) {
 template <typename ForEach>
 void select_band(ForEach&& for_each, double e, double width, double y0, double y1, Items& out) {
   out.clear();
-  const Box slab{-e, y0 - e, width + e, y1 + e};
+  const Rect slab{-e, y0 - e, width + e, y1 + e};
   for_each([&](std::size_t i, const Point& a, const Point& b) {
     double t0, t1;
-    if (clip(a, b, slab, t0, t1)) out.push_back(static_cast<std::uint32_t>(i));
+    if (clip_parameters(a, b, slab, t0, t1)) out.push_back(static_cast<std::uint32_t>(i));
   });
 }
 

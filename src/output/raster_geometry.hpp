@@ -1,4 +1,4 @@
-// Geometry of the tiled coverage rasteriser (raster.cpp): clipping, regions of the sample
+// Geometry of the tiled coverage rasteriser (raster.cpp): regions of the sample
 // grid, and the drawing's segments numbered for lookup.
 #pragma once
 
@@ -7,37 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/clip.hpp"
 #include "scribble/drawing.hpp"
 
 namespace scribble::detail {
-
-struct Box {
-  double x0, y0, x1, y1;
-};
-
-// Liang-Barsky: the part of a->b inside `box` is t in [t0, t1]; false when there is none.
-inline bool clip(const Point& a, const Point& b, const Box& box, double& t0, double& t1) {
-  t0 = 0.0;
-  t1 = 1.0;
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {a.x - box.x0, box.x1 - a.x, a.y - box.y0, box.y1 - a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0.0) {
-      if (t > t1) return false;
-      t0 = std::max(t0, t);
-    } else {
-      if (t < t0) return false;
-      t1 = std::min(t1, t);
-    }
-  }
-  return true;
-}
 
 inline Point lerp(const Point& a, const Point& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
@@ -46,7 +19,7 @@ inline Point lerp(const Point& a, const Point& b, double t) {
 // A rectangle of the sample grid; corners on whole output pixels.
 struct Region {
   int x0 = 0, y0 = 0, w = 0, h = 0;
-  Box grown(double e) const { return {x0 - e, y0 - e, x0 + w + e, y0 + h + e}; }
+  Rect grown(double e) const { return {x0 - e, y0 - e, x0 + w + e, y0 + h + e}; }
 };
 
 // The drawing's segments in sample units, numbered line by line (closing segments included, a
