@@ -56,7 +56,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     co.tour.time_limit = args->time;
     co.tour.max_kicks = args->kicks;
     co.tour.seed = args->seed;
-    co.tour.validate();
+    co.validate();
     co.progress = progress_bar(global);
     co.tour.progress = co.progress;
     const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")

@@ -20,6 +20,8 @@ struct ConnectOptions {
   // tour.time_limit is then only a cap.
   TourOptions tour = capped_tour(30.0, 2.0);
   ProgressCallback progress;
+  // Throws OptionError naming the field (the tour's time_limit, max_kicks, ...).
+  void validate() const;
 };
 
 // Connects `points` inside the frame [0, width] x [0, height]. Geometry only: line width and

@@ -136,8 +136,11 @@ std::vector<Segment> spoke_segments(const std::vector<Point>& pts, const Triangu
 
 }  // namespace
 
+void ConnectOptions::validate() const { tour.validate(); }
+
 Drawing connect(const std::vector<Point>& points, double width, double height,
                 const ConnectOptions& options) {
+  options.validate();
   if (!(width > 0) || !(height > 0) || !std::isfinite(width) || !std::isfinite(height)) {
     throw Error("frame", "width and height must be positive");
   }

@@ -28,7 +28,7 @@ void CalibrationOptions::validate() const {
 void RenderOptions::validate() const {
   preprocessing.validate();
   stipple.validate();
-  connect.tour.validate();
+  connect.validate();
   ink.validate();
   plot.validate();
   calibration.validate();

@@ -1,0 +1,74 @@
+// RenderOptions composes the stages' options: each is checked by its own validate(), errors
+// name the field, and render() resolves the cross-stage values (pen, page, pre-processing).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scribble/error.hpp"
+#include "scribble/pipeline.hpp"
+#include "support/synthetic.hpp"
+
+namespace scribble {
+namespace {
+
+TEST(RenderOptions, EveryStageIsValidatedNamingTheField) {
+  struct Case {
+    const char* field;
+    std::function<void(RenderOptions&)> set;
+  };
+  const std::vector<Case> cases = {
+      {"count", [](RenderOptions& o) { o.stipple.count = 0; }},
+      {"max_iterations", [](RenderOptions& o) { o.stipple.max_iterations = -1; }},
+      {"exponent", [](RenderOptions& o) { o.preprocessing.exponent = 0.0; }},
+      {"time_limit", [](RenderOptions& o) { o.connect.tour.time_limit = -1.0; }},
+      {"fixed_width", [](RenderOptions& o) { o.ink.fixed_width = NAN; }},
+      {"supersample", [](RenderOptions& o) { o.ink.supersample = 0; }},
+      {"pen_width_mm", [](RenderOptions& o) { o.plot.pen_width_mm = -0.3; }},
+      {"width_mm", [](RenderOptions& o) { o.plot.width_mm = INFINITY; }},
+      {"passes", [](RenderOptions& o) { o.calibration.passes = 11; }},
+      {"pen_iterations", [](RenderOptions& o) { o.calibration.pen_iterations = 0; }},
+      {"fixed_width", [](RenderOptions& o) { o.ink.fixed_width = 2, o.plot.pen_width_mm = 0.3; }},
+  };
+  for (const Case& c : cases) {
+    RenderOptions o;
+    c.set(o);
+    SCOPED_TRACE(c.field);
+    try {
+      o.validate();
+      ADD_FAILURE() << "accepted";
+    } catch (const OptionError& e) {
+      EXPECT_EQ(e.field(), c.field);
+    }
+    EXPECT_THROW(render(test::ramp_image(32, 32, 0.2, 0.8), o), OptionError);
+  }
+  EXPECT_NO_THROW(RenderOptions().validate());
+}
+
+// The plot stage is part of the job: the result is placed on the page with the pen's width.
+TEST(RenderOptions, ThePenAndThePageAreResolvedOnce) {
+  const Image image = test::ramp_image(200, 100, 0.1, 0.9);
+  RenderOptions o;
+  o.connect.style = Style::kMst;
+  o.stipple.count = 400;
+  o.stipple.max_iterations = 4;
+  o.calibration.passes = 0;
+  o.plot.page = parse_page("a5", true, 10.0);  // 210 x 148 mm, 190 x 128 inside the margins
+  o.plot.pen_width_mm = 0.8;
+  const RenderResult r = render(image, o);
+  const double mm_per_px = 190.0 / 200.0;           // the width binds
+  EXPECT_NEAR(r.ink.width, 0.8 / mm_per_px, 1e-9);  // the pen in pixels drove equal ink
+  EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
+  EXPECT_TRUE(r.preprocessed);  // the style's default: line styles are pre-processed
+  EXPECT_DOUBLE_EQ(r.plot.mm_per_unit, 1.0);
+  EXPECT_DOUBLE_EQ(r.plot.drawing.width, 210.0);
+  EXPECT_DOUBLE_EQ(r.plot.drawing.line_width, 0.8);
+  EXPECT_LE(r.plot.after.travel_length, r.plot.before.travel_length);
+  EXPECT_NEAR(r.plot.after.drawn_length, total_length(r.drawing) * mm_per_px,
+              1e-6 * r.plot.after.drawn_length);
+}
+
+}  // namespace
+}  // namespace scribble
