@@ -35,6 +35,9 @@ foreach(dir ${stage_dirs})
     target_link_libraries(${stage}_tests PRIVATE scribble_${stage} scribble_test_support
                           GTest::gtest_main)
   endif()
+  if(stage STREQUAL "stipple")  # the multigrid solver's tests build their own matrices
+    target_link_libraries(${stage}_tests PRIVATE Eigen3::Eigen)
+  endif()
   if(stage STREQUAL "core" OR stage STREQUAL "cli")  # encode their own PNG/JPEG test files
     target_link_libraries(${stage}_tests PRIVATE scribble_test_encode)
   endif()

@@ -31,6 +31,7 @@ constexpr double kLloydTolerance = 5e-3;  // weight solves between Lloyd moves
 constexpr int kLloydNewtonSteps = 3;
 constexpr double kLloydCgTolerance = 0.05;  // inexact Newton steps inside the Lloyd loop
 constexpr double kStartTolerance = 0.1;     // first weight solve, from the sampled points
+constexpr double kStartCgTolerance = 0.01;
 constexpr int kFinalNewtonSteps = 100;
 constexpr double kBalanceTolerance = 1e-3;  // Voronoi balancing: max relative error
 constexpr std::string_view kStage = "stipple";
@@ -116,15 +117,15 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
   const double target = integ.total() / n;
   std::vector<double> weights(sites.size(), 0.0);
   const auto poll = [&] { report_progress(o.progress, kStage, progress_of(result.iterations, o)); };
-  auto solve = [&](double tolerance, int steps) {
-    const auto s =
-        detail::solve_weights(integ, sites, weights, target, tolerance, steps, eval, poll);
+  auto solve = [&](double tolerance, double cg_tolerance, int steps) {
+    const auto s = detail::solve_weights(integ, sites, weights, target, tolerance, cg_tolerance,
+                                         steps, eval, poll);
     result.newton_steps += s.steps;
   };
   // Each Lloyd iteration costs one power diagram: the Newton step computed at the current
   // cells is applied together with the move to their centroids, and checked on the next
   // diagram; only if that went badly is the weight solve redone with damping.
-  solve(kStartTolerance, kLloydNewtonSteps);
+  solve(kStartTolerance, kStartCgTolerance, kLloydNewtonSteps);
   std::vector<double> delta, trial(sites.size());
   while (result.iterations < o.max_iterations) {
     const bool stepped = detail::weight_newton_step(eval, target, kLloydCgTolerance, delta);
@@ -138,7 +139,7 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
         detail::max_relative_error(eval, target) < 0.5) {
       weights.swap(trial);
     } else {
-      solve(kLloydTolerance, kLloydNewtonSteps);
+      solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps);
     }
     report_progress(o.progress, kStage, progress_of(result.iterations, o));
     if (moved < o.tolerance) break;
@@ -153,7 +154,7 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
     report_progress(o.progress, kStage, progress_of(result.iterations + 1, o));
     std::fill(weights.begin(), weights.end(), 0.0);
   }
-  solve(o.capacity_tolerance, kFinalNewtonSteps);
+  solve(o.capacity_tolerance, std::min(1e-2, 0.1 * o.capacity_tolerance), kFinalNewtonSteps);
 }
 
 }  // namespace

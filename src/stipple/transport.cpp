@@ -3,18 +3,21 @@
 // optimal transport"; the damping rule and its convergence proof: Kitagawa, Merigot, Thibert
 // 2019). The Jacobian of the cell masses in the weights is the density-weighted graph Laplacian
 // of the power diagram, off-diagonals -integral_{e_ij} rho ds / (2 |x_i - x_j|); it is singular
-// along constants (weights are defined up to one), so one weight is pinned and the system
-// solved by sparse LDL^T (Eigen, AMD ordering).
+// along constants (weights are defined up to one): multigrid-preconditioned CG solves it as
+// it is, and the sparse LDL^T fallback pins one weight.
 #include "stipple/transport.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 
+#include "stipple/multigrid.hpp"
+
 namespace scribble::detail {
 namespace {
+
+constexpr int kMaxPcgIterations = 500;  // typically 3-30 (multigrid.hpp)
 
 double residual_norm(const CellEvaluation& eval, double target) {
   double s = 0.0;
@@ -35,20 +38,15 @@ double min_mass(const CellEvaluation& eval) {
 }
 
 // Solves A x = b for a symmetric positive semi-definite A whose kernel is the constants
-// (b sums to ~0). Jacobi-preconditioned conjugate gradients first (an inexact Newton step is
-// enough: the line search guards it); if CG stalls, as it can with the density floor's tiny
-// couplings, sparse LDL^T with one unknown pinned. A holds both triangles.
+// (b sums to ~0). Multigrid-preconditioned conjugate gradients first (an inexact Newton step is
+// enough: the line search guards it); if CG stalls, sparse LDL^T with one unknown pinned. A
+// holds both triangles.
 bool solve_laplacian(Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, double cg_tolerance,
                      Eigen::VectorXd& x) {
   const int n = static_cast<int>(a.rows());
   {
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                             Eigen::DiagonalPreconditioner<double>>
-        cg(a);
-    cg.setTolerance(cg_tolerance);
-    cg.setMaxIterations(std::max(200, 4 * static_cast<int>(std::sqrt(static_cast<double>(n)))));
-    x = cg.solve(b);
-    if (cg.info() == Eigen::Success && x.allFinite()) return true;
+    const Multigrid multigrid(a);
+    if (solve_pcg(a, multigrid, b, cg_tolerance, kMaxPcgIterations, x).converged) return true;
   }
   int pin = 0;
   for (int i = 1; i < n; ++i) {
@@ -130,7 +128,8 @@ bool damped_step(const CellEvaluation& eval, double target, double keep, double 
 
 WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Point>& sites,
                           std::vector<double>& weights, double target, double tolerance,
-                          int max_steps, CellEvaluation& eval, const std::function<void()>& poll) {
+                          double cg_tolerance, int max_steps, CellEvaluation& eval,
+                          const std::function<void()>& poll) {
   WeightSolve out;
   const std::size_t n = sites.size();
   evaluate_cells(integrator, sites, weights, true, eval);
@@ -152,7 +151,7 @@ WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Po
   while (out.max_error > tolerance && out.steps < max_steps) {
     if (poll) poll();
     // Inexact Newton: the linear solve only needs to be a little better than the target.
-    if (!newton_direction(eval, target, std::min(1e-2, 0.1 * tolerance), delta)) break;
+    if (!newton_direction(eval, target, cg_tolerance, delta)) break;
     const bool accepted = damped_step(eval, target, keep, 1e-6, trial_eval, out, [&](double alpha) {
       for (std::size_t i = 0; i < n; ++i) trial[i] = weights[i] + alpha * delta[i];
       evaluate_cells(integrator, sites, trial, true, trial_eval);

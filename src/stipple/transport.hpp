@@ -20,12 +20,14 @@ struct WeightSolve {
 // rho + floor, to max relative error `tolerance`, in at most `max_steps` steps. Starts from the
 // given weights (halved, at worst reset to 0, if some cell is empty there). Every accepted step
 // keeps all masses above half their starting minimum and cuts the residual norm by (1 - alpha / 2).
+// Each Newton direction is an inexact solve to relative residual `cg_tolerance` (the damping
+// guards it; a loose one suits solves between Lloyd moves, which need no accuracy).
 // On return `eval` holds the cells (with couplings) at the returned weights. `poll` (if set)
 // runs before every step, so a cancellation can interrupt long solves.
 // REQUIRES: distinct sites inside the image, sites.size() >= 1, target * n = integrator.total().
 WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Point>& sites,
                           std::vector<double>& weights, double target, double tolerance,
-                          int max_steps, CellEvaluation& eval,
+                          double cg_tolerance, int max_steps, CellEvaluation& eval,
                           const std::function<void()>& poll = {});
 
 // One undamped Newton step for the weights at `eval` (which must have couplings):

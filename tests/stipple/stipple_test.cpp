@@ -321,7 +321,7 @@ TEST(StippleCells, NewtonReachesEqualMassesFromAnyStart) {
     weights[i] = static_cast<double>(i % 7) * 3.0;  // many hidden
   detail::CellEvaluation eval;
   const double target = integ.total() / 200;
-  const auto s = detail::solve_weights(integ, sites, weights, target, 1e-6, 100, eval);
+  const auto s = detail::solve_weights(integ, sites, weights, target, 1e-6, 1e-7, 100, eval);
   EXPECT_LE(s.max_error, 1e-6);
 }
 
