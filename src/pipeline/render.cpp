@@ -274,6 +274,24 @@ RenderResult render_once(const Image& image, const DensityMap& dark, const Densi
 // The pen-width solve stops here: beyond, one render takes many minutes.
 constexpr double kMaxPenPoints = 5e6;
 
+// The point count at which a pen of the render's width lays down the image's ink, from that
+// render's measured ink ratio and the law coverage ~ n^alpha. Throws when the pen is too thin.
+double count_for_pen(const RenderResult& r, double alpha, double pen_px) {
+  if (!(r.ink.measured_ratio > 0.0) && r.ink.nominal_width > 0.0) {
+    throw OptionError("pen_width_mm", "too thin for this drawing: it lays down no measurable ink");
+  }
+  const double n_want = r.count * std::pow(1.0 / r.ink.measured_ratio, 1.0 / alpha);
+  if (n_want > 2.0 * kMaxPenPoints) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "too thin for this drawing: a %.3g px pen needs about %.2g points, more "
+                  "than the limit of %.0f (use a wider pen or a smaller page)",
+                  pen_px, n_want, kMaxPenPoints);
+    throw OptionError("pen_width_mm", why);
+  }
+  return n_want;
+}
+
 // One render at the options' count, or, with a pen width, the count solved for equal ink.
 RenderResult render_for_ink(const Image& image, const DensityMap& dark, const DensityMap& density,
                             const RenderOptions& options) {
@@ -281,23 +299,13 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
   if (!(options.plot.pen_width_mm > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the style's power law coverage ~
   // n^alpha (StyleInfo::ink_exponent), then secant steps on log n.
-  if (!(r.ink.measured_ratio > 0.0) && r.ink.nominal_width > 0.0) {
-    throw OptionError("pen_width_mm", "too thin for this drawing: it lays down no measurable ink");
-  }
+  double alpha = style_info(options.connect.style).ink_exponent;
+  double n_want = count_for_pen(r, alpha, options.ink.fixed_width);
   RenderResult best = r;
   double n_prev = r.count, ratio_prev = r.ink.measured_ratio;
-  double alpha = style_info(options.connect.style).ink_exponent;
   for (int it = 1; it < options.calibration.pen_iterations; ++it) {
     if (std::abs(ratio_prev - 1.0) < 0.02 || !(ratio_prev > 0)) break;
-    const double n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
-    if (it == 1 && n_want > 2.0 * kMaxPenPoints) {
-      char why[200];
-      std::snprintf(why, sizeof why,
-                    "too thin for this drawing: a %.3g px pen needs about %.2g points, more "
-                    "than the limit of %.0f (use a wider pen or a smaller page)",
-                    options.ink.fixed_width, n_want, kMaxPenPoints);
-      throw OptionError("pen_width_mm", why);
-    }
+    if (it > 1) n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
     const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
     if (n == static_cast<int>(n_prev)) break;
@@ -332,12 +340,19 @@ RenderOptions resolved(const RenderOptions& options, const Image& image) {
   return o;
 }
 
-// Render k of N reports its stages as "stipple k/N" (plain names without calibration).
-void label_progress(RenderOptions& o, const ProgressCallback& progress, int k, int renders) {
-  if (!progress || renders == 1) return;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, " %d/%d", k, renders);
-  ProgressCallback labelled = [progress, tail = std::string(suffix)](const Progress& p) {
+// Render k of N reports its stages as "stipple k/N" (plain names for a single render), with
+// `scale` ("coarse") for the reduced problem.
+void label_progress(RenderOptions& o, const ProgressCallback& progress, std::string_view scale,
+                    int k, int renders) {
+  if (!progress || (renders == 1 && scale.empty())) return;
+  char tail[64] = "";
+  if (renders > 1) {
+    std::snprintf(tail, sizeof tail, "%s%.*s %d/%d", scale.empty() ? "" : " ",
+                  static_cast<int>(scale.size()), scale.data(), k, renders);
+  } else {
+    std::snprintf(tail, sizeof tail, " %.*s", static_cast<int>(scale.size()), scale.data());
+  }
+  ProgressCallback labelled = [progress, tail = std::string(tail)](const Progress& p) {
     std::string stage(p.stage);
     stage.append(tail);
     return progress(Progress{stage, p.fraction});
@@ -347,13 +362,14 @@ void label_progress(RenderOptions& o, const ProgressCallback& progress, int k, i
   o.connect.tour.progress = labelled;
 }
 
-// Renders (with the calibration passes) and returns the render closest to the photo.
-RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptions opts) {
+// Renders with `passes` calibration passes, starting from `cal`, and returns the render closest
+// to the photo; `cal` is left at the corrections that made it.
+RenderResult calibrated_renders(const Image& image, const DensityMap& dark, RenderOptions opts,
+                                int passes, std::string_view scale, Calibration& cal) {
   const bool pre = *opts.preprocess;
-  const int renders = opts.calibration.passes + 1;
+  const int renders = passes + 1;
   const ProgressCallback progress = opts.progress;
-  Calibration cal;
-  label_progress(opts, progress, 1, renders);
+  label_progress(opts, progress, scale, 1, renders);
   RenderResult r =
       render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
   if (renders == 1) return r;
@@ -361,16 +377,58 @@ RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptio
   const double ink_exponent = style_info(opts.connect.style).ink_exponent;
   ToneCheck check = check_tone(r, dark);
   RenderResult best = r;
+  Calibration best_cal = cal;
   double best_mae = check.mae();
   opts.stipple.count = r.count;  // with a pen, the solved count is the next passes' first guess
   for (int k = 2; k <= renders; ++k) {
     update_calibration(cal, check, dark, ink_exponent);
-    label_progress(opts, progress, k, renders);
+    label_progress(opts, progress, scale, k, renders);
     r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
     check = check_tone(r, dark);  // the last render is only measured, not folded in
-    if (check.mae() < best_mae) best = r, best_mae = check.mae();
+    if (check.mae() < best_mae) best = r, best_cal = cal, best_mae = check.mae();
   }
+  cal = std::move(best_cal);
   return best;
+}
+
+// Coarse to fine: with many points, the pen solve and the calibration passes run on a reduced
+// problem of about kCoarsePoints points, and the full-size render follows once, with the count
+// scaled up and the corrections found there. The reduction keeps what the ink and the tone
+// depend on: the pen in point spacings (n / k points and a pen sqrt(k) wider give lines and
+// dots the same ink: coverage ~ w sqrt(n) resp. n w^2), and the darkness itself.
+constexpr double kCoarsePoints = 10000.0;
+constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves too little
+constexpr int kFullPasses = 1;
+
+RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptions opts) {
+  const int passes = opts.calibration.passes;
+  const bool pen = opts.plot.pen_width_mm > 0.0;
+  Calibration cal;
+  double n = opts.stipple.count;
+  if (pen) {
+    // The count the pen needs, from one render at the first guess.
+    RenderOptions first = opts;
+    label_progress(first, opts.progress, "estimate", 1, 1);
+    const RenderResult r = render_once(
+        image, dark, calibrated_density(dark, cal, *opts.preprocess, opts.preprocessing), first,
+        opts.stipple.count);
+    n = std::clamp(
+        count_for_pen(r, style_info(opts.connect.style).ink_exponent, opts.ink.fixed_width), 1.0,
+        kMaxPenPoints);
+    opts.stipple.count = static_cast<int>(std::lround(n));
+  }
+  const double reduction = n / kCoarsePoints;
+  if (reduction < kMinReduction || (passes == 0 && !pen)) {
+    return calibrated_renders(image, dark, opts, passes, "", cal);
+  }
+  RenderOptions coarse = opts;
+  coarse.stipple.count = static_cast<int>(std::lround(n / reduction));
+  if (pen) coarse.ink.fixed_width *= std::sqrt(reduction);
+  const RenderResult small = calibrated_renders(image, dark, coarse, passes, "coarse", cal);
+  RenderOptions full = opts;
+  if (pen) full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
+  // One pass at full size refines the local correction at the real point spacing.
+  return calibrated_renders(image, dark, full, std::min(passes, kFullPasses), "", cal);
 }
 
 }  // namespace
