@@ -70,5 +70,28 @@ TEST(RenderOptions, ThePenAndThePageAreResolvedOnce) {
               1e-6 * r.plot.after.drawn_length);
 }
 
+// Many points: the pen solve and the calibration run on a reduced problem first (~10,000
+// points, the pen wider), then the full-size render; the result must still carry the image's
+// ink with the real pen.
+TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
+  const Image image = test::ramp_image(200, 200, 0.1, 0.9);
+  RenderOptions o;
+  o.connect.style = Style::kStipples;
+  o.plot.pen_width_mm = 0.22;  // 0.88 px dots at 0.25 mm per pixel: ~33,000 dots
+  o.calibration.passes = 1;
+  o.stipple.max_iterations = 8;
+  bool coarse = false;
+  o.progress = [&coarse](const Progress& p) {
+    coarse = coarse || p.stage.find("coarse") != std::string_view::npos;
+    return true;
+  };
+  const RenderResult r = render(image, o);
+  EXPECT_TRUE(coarse) << "no stage ran on the reduced problem";
+  EXPECT_GT(r.count, 25000);
+  EXPECT_NEAR(r.ink.width, 0.88, 1e-9);
+  EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
+  EXPECT_EQ(r.drawing.dots.size(), static_cast<std::size_t>(r.count));
+}
+
 }  // namespace
 }  // namespace scribble
