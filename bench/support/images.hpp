@@ -35,9 +35,9 @@ inline Image resized(const Image& in, int width, int height) {
       double fx;
       coord(x, width, in.width, x0, fx);
       const int x1 = std::min(x0 + 1, in.width - 1);
-      out.grey[static_cast<std::size_t>(y) * width + x] = static_cast<float>(
-          (1 - fy) * ((1 - fx) * in.at(x0, y0) + fx * in.at(x1, y0)) +
-          fy * ((1 - fx) * in.at(x0, y1) + fx * in.at(x1, y1)));
+      out.grey[static_cast<std::size_t>(y) * width + x] =
+          static_cast<float>((1 - fy) * ((1 - fx) * in.at(x0, y0) + fx * in.at(x1, y0)) +
+                             fy * ((1 - fx) * in.at(x0, y1) + fx * in.at(x1, y1)));
     }
   }
   return out;
