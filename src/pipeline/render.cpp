@@ -321,6 +321,13 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
   return best;
 }
 
+// Every stage that reports progress reports it to `progress`.
+void set_stage_progress(RenderOptions& o, const ProgressCallback& progress) {
+  o.stipple.progress = progress;
+  o.connect.progress = progress;
+  o.connect.tour.progress = progress;
+}
+
 // What depends on more than one stage, resolved once: see RenderOptions.
 RenderOptions resolved(const RenderOptions& options, const Image& image) {
   RenderOptions o = options;
@@ -332,11 +339,7 @@ RenderOptions resolved(const RenderOptions& options, const Image& image) {
       throw OptionError("pen_width_mm", "is wider than a quarter of the drawing");
     }
   }
-  if (o.progress) {
-    o.stipple.progress = o.progress;
-    o.connect.progress = o.progress;
-    o.connect.tour.progress = o.progress;
-  }
+  if (o.progress) set_stage_progress(o, o.progress);
   return o;
 }
 
@@ -352,14 +355,11 @@ void label_progress(RenderOptions& o, const ProgressCallback& progress, std::str
   } else {
     std::snprintf(tail, sizeof tail, " %.*s", static_cast<int>(scale.size()), scale.data());
   }
-  ProgressCallback labelled = [progress, tail = std::string(tail)](const Progress& p) {
+  set_stage_progress(o, [progress, tail = std::string(tail)](const Progress& p) {
     std::string stage(p.stage);
     stage.append(tail);
     return progress(Progress{stage, p.fraction});
-  };
-  o.stipple.progress = labelled;
-  o.connect.progress = labelled;
-  o.connect.tour.progress = labelled;
+  });
 }
 
 // Renders with `passes` calibration passes, starting from `cal`, and returns the render closest
