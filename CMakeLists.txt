@@ -28,6 +28,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # One static library per pipeline stage (src/<stage>/*.cpp), so a stage and its tests build
 # without the others. `scribble` is the whole library.
@@ -49,7 +50,7 @@ scribble_stage(core PRIVATE_DEPS PNG::PNG JPEG::JPEG)
 target_sources(scribble_core PRIVATE ${PROJECT_BINARY_DIR}/generated/sample_camera.cpp)
 scribble_stage(geometry PUBLIC_DEPS scribble_core PRIVATE_DEPS CGAL::CGAL)
 scribble_stage(stipple PUBLIC_DEPS scribble_core
-               PRIVATE_DEPS scribble_geometry CGAL::CGAL Eigen3::Eigen)
+               PRIVATE_DEPS scribble_geometry CGAL::CGAL Eigen3::Eigen Threads::Threads)
 scribble_stage(tsp PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(connect PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry scribble_tsp)
 scribble_stage(output PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_plot PkgConfig::CAIRO)

@@ -61,6 +61,8 @@ std::string positive_integer(const std::string& text);
 
 // --seed on `cmd`: an integer 0..2^64-1, anything else is an Error naming --seed.
 void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
+// --threads for StippleOptions::threads.
+void add_threads_option(CLI::App& cmd, int& threads);
 
 // Flushes standard output; throws Error("stdout", ...) when what was printed did not arrive.
 void finish_stdout();

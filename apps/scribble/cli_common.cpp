@@ -126,6 +126,11 @@ void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help
       help);
 }
 
+void add_threads_option(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads,
+                 "Stippling threads (default 0: one per core; the points do not depend on it)");
+}
+
 void finish_stdout() {
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0) {

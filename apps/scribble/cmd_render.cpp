@@ -73,6 +73,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
                   "Stippling iterations limit (default " +
                       std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->render.stipple.seed, "Random seed (default 1)");
+  add_threads_option(*cmd, args->render.stipple.threads);
   cmd->add_option("--kicks", args->render.connect.tour.max_kicks,
                   "TSP: improvement kicks (default 2 per point; the tour then depends only on "
                   "the input and seed)");

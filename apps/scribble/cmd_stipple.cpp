@@ -42,6 +42,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     int iterations = -1;
     double dot_diameter = 0.0;
     std::uint64_t seed = 1;
+    int threads = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
@@ -60,12 +61,14 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "--iterations", args->iterations,
       "Lloyd iterations (default " + std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->seed, "Random seed (default 1)");
+  add_threads_option(*cmd, args->threads);
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     const auto start = std::chrono::steady_clock::now();
     StippleOptions so;
     so.method = parse_stipple_method(args->method);
     so.seed = args->seed;
+    so.threads = args->threads;
     if (args->iterations >= 0) so.max_iterations = args->iterations;
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();

@@ -6,11 +6,12 @@
 namespace scribble::cli {
 
 std::span<const OptionFlag> option_flags() {
-  static constexpr std::array<OptionFlag, 32> kFlags{{
+  static constexpr std::array<OptionFlag, 33> kFlags{{
       {"style", "--style", "render"},
       {"method", "--method", "stipple"},
       {"count", "--points", "stipple"},
       {"max_iterations", "--iterations", "stipple"},
+      {"threads", "--threads", "stipple"},
       {"contrast", "--contrast", "preprocess"},
       {"exponent", "--exponent", "preprocess"},
       {"time_limit", "--time", "tsp"},

@@ -22,5 +22,7 @@ inline constexpr double kMaxCoordinate = 1e9;
 inline constexpr double kMaxPhysicalMm = 1e5;
 // G-code feed rates (mm/min).
 inline constexpr double kMaxFeed = 1e6;
+// Worker threads a stage may be asked for.
+inline constexpr int kMaxThreads = 256;
 
 }  // namespace scribble::limits

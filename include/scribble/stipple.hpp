@@ -32,6 +32,8 @@ struct StippleOptions {
   // weights are then re-solved. 0 = plain CCCVT, whose Voronoi cells are ~5% unequal.
   int balance_passes = 4;
   std::uint64_t seed = 1;
+  // Worker threads for the cell integrals (0 = one per core); the points do not depend on it.
+  int threads = 0;
   ProgressCallback progress;  // optional; returning false cancels (throws Cancelled)
   // Throws OptionError naming the field (count, max_iterations, ...) when out of range.
   void validate() const;

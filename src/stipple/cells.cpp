@@ -12,14 +12,17 @@
 #include <cmath>
 #include <limits>
 
+#include "core/parallel.hpp"
+
 namespace scribble::detail {
 
-CellIntegrator::CellIntegrator(const DensityMap& density, double floor)
+CellIntegrator::CellIntegrator(const DensityMap& density, double floor, int threads)
     : density_(density),
       width_(density.width()),
       height_(density.height()),
       floor_(floor),
-      total_(density.total() + floor * density.width() * density.height()) {}
+      total_(density.total() + floor * density.width() * density.height()),
+      threads_(std::max(1, threads)) {}
 
 void CellIntegrator::add_edge(Point a, Point b, CellSums& sums, LineSums* line) const {
   const double dx = b.x - a.x;
@@ -134,17 +137,26 @@ void clip_cell(int i, const std::vector<Point>& sites, const std::vector<double>
   if (polygon.empty()) labels.clear();
 }
 
-void evaluate_cells(const CellIntegrator& integrator, const std::vector<Point>& sites,
-                    const std::vector<double>& weights, bool couplings, CellEvaluation& out) {
-  const int n = static_cast<int>(sites.size());
-  out.adjacency = power_neighbors(sites, weights);
-  out.cells.assign(sites.size(), CellSums{});
-  out.couplings.clear();
+namespace {
+
+// What cell i's shared edge with a higher-index neighbour j takes from j (its contour
+// integrals are the negatives of each other for the two cells).
+struct Transfer {
+  int j = 0;
+  double mass = 0.0, mx = 0.0, my = 0.0;
+};
+
+// Cells [begin, end): their own sums (border edges and the shared edges they walk), the
+// transfers to higher-index cells and the couplings, both in walk order.
+void evaluate_range(const CellIntegrator& integrator, const std::vector<Point>& sites,
+                    const std::vector<double>& weights, bool couplings, int begin, int end,
+                    CellEvaluation& out, std::vector<Transfer>& transfers,
+                    std::vector<CellCoupling>& coupled) {
   const double width = integrator.width(), height = integrator.height();
   std::vector<Point> polygon;
   std::vector<int> labels;
   ClipScratch scratch;
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     clip_cell(i, sites, weights, out.adjacency, width, height, polygon, labels, scratch);
     CellSums& sums = out.cells[i];
     const std::size_t m = polygon.size();
@@ -156,8 +168,7 @@ void evaluate_cells(const CellIntegrator& integrator, const std::vector<Point>& 
         integrator.add_edge(a, b, sums, nullptr);
         continue;
       }
-      // A shared edge is walked once, by the lower index: its contour integrals are the
-      // negatives of each other for the two cells (this also makes the total exact).
+      // A shared edge is walked once, by the lower index (this also makes the total exact).
       if (j < i) continue;
       CellSums edge;
       LineSums line;
@@ -165,18 +176,43 @@ void evaluate_cells(const CellIntegrator& integrator, const std::vector<Point>& 
       sums.mass += edge.mass;
       sums.mx += edge.mx;
       sums.my += edge.my;
-      CellSums& other = out.cells[j];
-      other.mass -= edge.mass;
-      other.mx -= edge.mx;
-      other.my -= edge.my;
+      transfers.push_back({j, edge.mass, edge.mx, edge.my});
       if (!couplings) continue;
       const double dx = sites[i].x - sites[j].x, dy = sites[i].y - sites[j].y;
       const double dist = std::sqrt(dx * dx + dy * dy);
       if (line.mass > 0.0 && dist > 0.0) {
-        out.couplings.push_back(
-            {i, j, line.mass / (2.0 * dist), line.mass, {line.mx, line.my}, dist});
+        coupled.push_back({i, j, line.mass / (2.0 * dist), line.mass, {line.mx, line.my}, dist});
       }
     }
+  }
+}
+
+}  // namespace
+
+void evaluate_cells(const CellIntegrator& integrator, const std::vector<Point>& sites,
+                    const std::vector<double>& weights, bool couplings, CellEvaluation& out) {
+  out.adjacency = power_neighbors(sites, weights);
+  out.cells.assign(sites.size(), CellSums{});
+  out.couplings.clear();
+  // Every cell's own sums are independent of the others; the transfers and couplings are
+  // then applied in index order, so the result is the same for any thread count.
+  const int chunks = thread_count(integrator.threads(), sites.size() / 1024 + 1);
+  std::vector<std::vector<Transfer>> transfers(static_cast<std::size_t>(chunks));
+  std::vector<std::vector<CellCoupling>> coupled(static_cast<std::size_t>(chunks));
+  parallel_chunks(sites.size(), chunks, [&](int c, std::size_t begin, std::size_t end) {
+    transfers[c].reserve(3 * (end - begin));
+    if (couplings) coupled[c].reserve(3 * (end - begin));
+    evaluate_range(integrator, sites, weights, couplings, static_cast<int>(begin),
+                   static_cast<int>(end), out, transfers[c], coupled[c]);
+  });
+  for (int c = 0; c < chunks; ++c) {
+    for (const Transfer& t : transfers[c]) {
+      CellSums& other = out.cells[t.j];
+      other.mass -= t.mass;
+      other.mx -= t.mx;
+      other.my -= t.my;
+    }
+    out.couplings.insert(out.couplings.end(), coupled[c].begin(), coupled[c].end());
   }
 }
 

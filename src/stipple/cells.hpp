@@ -48,12 +48,14 @@ struct CellEvaluation {
 // integrated in closed form. Cost O(pixel boundaries the contour crosses), not O(area).
 class CellIntegrator {
  public:
-  CellIntegrator(const DensityMap& density, double floor);
+  // `threads` (>= 1) evaluate the cells; the sums do not depend on it.
+  CellIntegrator(const DensityMap& density, double floor, int threads = 1);
 
   int width() const { return width_; }
   int height() const { return height_; }
   double floor() const { return floor_; }
   double total() const { return total_; }  // integral of rho + floor over the image
+  int threads() const { return threads_; }
 
   // Adds the contour contribution of the directed edge a -> b to `sums` (mass and moments,
   // for a polygon whose signed area  contour integral of x dy  is positive), and, when `line`
@@ -66,6 +68,7 @@ class CellIntegrator {
   int height_ = 0;
   double floor_ = 0.0;
   double total_ = 0.0;
+  int threads_ = 1;
 };
 
 // Reusable buffers of clip_cell.

@@ -44,6 +44,11 @@ void StippleOptions::validate() const {
   if (balance_passes < 0 || balance_passes > 100) {
     throw OptionError("balance_passes", "must be 0..100, got " + std::to_string(balance_passes));
   }
+  if (threads < 0 || threads > limits::kMaxThreads) {
+    throw OptionError("threads", "must be 0 (one per core).." +
+                                     std::to_string(limits::kMaxThreads) + ", got " +
+                                     std::to_string(threads));
+  }
 }
 
 double dot_diameter_for_count(double ink, double count) {

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/parallel.hpp"
 #include "scribble/error.hpp"
 #include "stipple/cells.hpp"
 #include "stipple/sample.hpp"
@@ -166,7 +167,7 @@ StippleResult stipple(const DensityMap& density, const StippleOptions& options) 
   }
   const int w = density.width(), h = density.height();
   const double mean_density = density.total() / (static_cast<double>(w) * h);
-  const CellIntegrator integ(density, kFloor * mean_density);
+  const CellIntegrator integ(density, kFloor * mean_density, detail::thread_count(options.threads));
   StippleResult result;
   report_progress(options.progress, kStage, 0.0);
   std::vector<Point> sites = detail::sample_points(density, options.count, options.seed);

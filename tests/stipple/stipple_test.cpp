@@ -69,6 +69,22 @@ TEST(Stipple, ExactCountInsideAndDeterministic) {
   }
 }
 
+// The cell integrals run on several threads; every cell's sums and the merge order stay the
+// same, so the points are bit-identical for any thread count (3 and 7 split unevenly).
+TEST(Stipple, ThePointsDoNotDependOnTheThreadCount) {
+  const DensityMap d = test::density_of(test::ramp_image(96, 80, 0.05, 0.9));
+  auto o = options(4000, StippleMethod::kCccvt);
+  o.max_iterations = 6;
+  o.threads = 1;
+  const auto one = stipple(d, o);
+  for (int threads : {2, 3, 7}) {
+    o.threads = threads;
+    const auto many = stipple(d, o);
+    EXPECT_TRUE(one.points == many.points) << threads << " threads";
+    EXPECT_EQ(one.newton_steps, many.newton_steps) << threads << " threads";
+  }
+}
+
 // Points per column band follow the band's ink.
 TEST(Stipple, PointDensityFollowsRamp) {
   const int w = 160, h = 40, bands = 8, n = 2000;
@@ -221,6 +237,16 @@ TEST(Stipple, OptionsValidate) {
   EXPECT_THROW(
       stipple(test::density_of(test::flat_image(4, 4, 1.0)), options(0, StippleMethod::kCccvt)),
       Error);
+  for (int threads : {-1, 257}) {
+    auto o = options(10, StippleMethod::kCccvt);
+    o.threads = threads;
+    try {
+      o.validate();
+      ADD_FAILURE() << threads << " threads accepted";
+    } catch (const OptionError& e) {
+      EXPECT_EQ(e.field(), "threads");
+    }
+  }
   EXPECT_EQ(parse_stipple_method("wcvt"), StippleMethod::kWcvt);
   EXPECT_THROW(parse_stipple_method("lloyd"), Error);
   // n dots of diameter d carry n pi d^2 / 4 of ink.
