@@ -400,6 +400,17 @@ constexpr double kCoarsePoints = 10000.0;
 constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves too little
 constexpr int kFullPasses = 1;
 
+// Whether a quick tour differs from the one asked for.
+bool quick_tours(const RenderOptions& o) {
+  return o.connect.style == Style::kTsp && o.connect.tour.max_kicks != 0;
+}
+
+RenderResult toured(RenderResult r, const Image& image, const RenderOptions& options) {
+  r.drawing = connect(r.stipples.points, image.width, image.height, options.connect);
+  r.ink = apply_equal_ink(r.drawing, options.ink);
+  return r;
+}
+
 RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptions opts) {
   const int passes = opts.calibration.passes;
   const bool pen = opts.plot.pen_width_mm > 0.0;
@@ -431,6 +442,19 @@ RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptio
   return calibrated_renders(image, dark, full, std::min(passes, kFullPasses), "", cal);
 }
 
+// Renders that are only measured (the pen estimate, the pen solve's steps, the calibration
+// passes) draw the tour with its construction and first local search only: on camera at
+// 160,000 points the kicks shorten it by 0.4 % and move MAE(2h) by 1e-4, yet take ~4/5 of
+// the tour's time. The render kept is then toured with the options asked for.
+RenderResult measured_render(const Image& image, const DensityMap& dark,
+                             const RenderOptions& opts) {
+  const bool measured = opts.calibration.passes > 0 || opts.plot.pen_width_mm > 0.0;
+  if (!measured || !quick_tours(opts)) return best_render(image, dark, opts);
+  RenderOptions quick = opts;
+  quick.connect.tour.max_kicks = 0;
+  return toured(best_render(image, dark, quick), image, opts);
+}
+
 }  // namespace
 
 RenderResult render(const Image& image, const RenderOptions& options) {
@@ -439,7 +463,7 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   RenderOptions opts = resolved(options, image);
   opts.ink.target_ink = dark.total();
-  RenderResult r = best_render(image, dark, opts);
+  RenderResult r = measured_render(image, dark, opts);
   r.plot = plot(r.drawing, opts.plot);
   return r;
 }

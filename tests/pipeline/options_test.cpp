@@ -9,6 +9,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/pipeline.hpp"
+#include "scribble/tsp.hpp"
 #include "support/synthetic.hpp"
 
 namespace scribble {
@@ -91,6 +92,30 @@ TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   EXPECT_NEAR(r.ink.width, 0.88, 1e-9);
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
   EXPECT_EQ(r.drawing.dots.size(), static_cast<std::size_t>(r.count));
+}
+
+// The renders that are only measured use quick tours; the one returned is toured as asked.
+TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
+  const Image image = test::ramp_image(120, 100, 0.1, 0.9);
+  RenderOptions o;
+  o.connect.style = Style::kTsp;
+  o.stipple.count = 1500;
+  o.stipple.max_iterations = 6;
+  o.calibration.passes = 1;
+  const RenderResult r = render(image, o);
+  ASSERT_EQ(r.drawing.lines.size(), 1u);
+  const std::vector<Point>& drawn = r.drawing.lines[0].points;
+  const std::vector<Point>& points = r.stipples.points;
+  const std::vector<int> full = solve_tour(points, o.connect.tour);
+  ASSERT_EQ(drawn.size(), full.size());
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    ASSERT_EQ(drawn[k].x, points[full[k]].x) << k;
+    ASSERT_EQ(drawn[k].y, points[full[k]].y) << k;
+  }
+  TourOptions quick = o.connect.tour;
+  quick.max_kicks = 0;
+  EXPECT_LT(tour_length(points, full), tour_length(points, solve_tour(points, quick)));
+  EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
 }
 
 }  // namespace
