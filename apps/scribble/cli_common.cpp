@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "cli.hpp"
 #include "scribble/error.hpp"
@@ -138,20 +141,67 @@ void finish_stdout() {
   }
 }
 
+namespace {
+
+std::string clock_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char text[32];
+  std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  return text;
+}
+
+// What the progress line last showed, and since when its figure runs.
+struct BarState {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point stage_start = start;
+  std::string stage;
+  int percent = -1;
+  long second = -1;
+  int width = 0;
+};
+
+}  // namespace
+
 ProgressCallback progress_bar(const GlobalOptions& global) {
   const bool draw = !global.quiet && ::isatty(STDERR_FILENO);
-  auto last = std::make_shared<int>(-1);
-  return [draw, last](const Progress& p) {
+  auto st = std::make_shared<BarState>();
+  return [draw, st](const Progress& p) {
     if (interrupted()) return false;
     if (!draw) return true;
-    const int percent = static_cast<int>(std::clamp(p.fraction, 0.0, 1.0) * 100.0);
-    if (percent == *last) return true;
-    *last = percent;
-    const int filled = percent * 30 / 100;
-    std::fprintf(stderr, "\r%-12.*s [%.*s%*s] %3d%%", static_cast<int>(p.stage.size()),
-                 p.stage.data(), filled, "##############################", 30 - filled, "",
-                 percent);
-    if (percent >= 100) std::fprintf(stderr, "\r%*s\r", 54, "");
+    const auto now = std::chrono::steady_clock::now();
+    if (p.stage != st->stage) {
+      st->stage = std::string(p.stage);
+      st->stage_start = now;
+    }
+    // A render reports its whole job's fraction; other commands their one stage's.
+    const bool job = p.job >= 0.0;
+    const double f = std::clamp(job ? p.job : p.fraction, 0.0, 1.0);
+    const int percent = static_cast<int>(f * 100.0);
+    const double elapsed = seconds_since(st->start);
+    const long second = static_cast<long>(elapsed);
+    if (percent == st->percent && second == st->second && p.fraction < 1.0) return true;
+    st->percent = percent;
+    st->second = second;
+    const double running = seconds_since(job ? st->start : st->stage_start);
+    std::string eta;
+    if (f >= 0.02 && running >= 2.0 && f < 1.0) {
+      eta = ", ETA " + clock_text(running * (1.0 - f) / f);
+    }
+    char points[32] = "";
+    if (p.points > 0) std::snprintf(points, sizeof points, " n %d", p.points);
+    const int filled = percent * 20 / 100;
+    char line[256];
+    const int width = std::snprintf(line, sizeof line, "%.*s%s [%.*s%*s] %3d%% %s%s",
+                                    static_cast<int>(p.stage.size()), p.stage.data(), points,
+                                    filled, "####################", 20 - filled, "", percent,
+                                    clock_text(elapsed).c_str(), eta.c_str());
+    const int shown = std::clamp(width, 0, static_cast<int>(sizeof line) - 1);
+    std::fprintf(stderr, "\r%s%*s", line, std::max(0, st->width - shown), "");
+    st->width = shown;
+    if (p.fraction >= 1.0) {  // a stage ends: leave the line clean for what prints next
+      std::fprintf(stderr, "\r%*s\r", shown, "");
+      st->width = 0;
+    }
     std::fflush(stderr);
     return true;
   };

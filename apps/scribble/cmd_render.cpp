@@ -7,6 +7,7 @@
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
+#include "scribble/plot.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
@@ -118,14 +119,15 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     const std::string plot_line = write_plot(r.plot, args->plot, args->output, format);
     char line[512];
     const bool dots = r.drawing.lines.empty();
+    const double mm = plot_mm_per_unit(image.width, image.height, ro.plot);
     std::snprintf(line, sizeof line,
-                  "%s: %d points, %s, %s %.3f px (nominal %.3f), length %.0f px, %zu segments, "
-                  "ink ratio %.3f (nominal %.3f), %.1f s -> %s",
+                  "%s: %d points, %s, %s %.3f mm (%.3f px, nominal %.3f px), length %.0f px, "
+                  "%zu segments, ink ratio %.3f (nominal %.3f), %.1f s -> %s",
                   std::string(style_name(ro.connect.style)).c_str(), r.count,
                   r.preprocessed ? "pre-processed" : "not pre-processed",
-                  dots ? "dot diameter" : "line width", r.ink.width, r.ink.nominal_width,
-                  r.ink.length, r.ink.segments, r.ink.measured_ratio, r.ink.nominal_ratio,
-                  seconds_since(start), args->output.c_str());
+                  dots ? "dot diameter" : "line width", r.ink.width * mm, r.ink.width,
+                  r.ink.nominal_width, r.ink.length, r.ink.segments, r.ink.measured_ratio,
+                  r.ink.nominal_ratio, seconds_since(start), args->output.c_str());
     summary(global, line);
     summary(global, plot_line);
     warn_if_degenerate(global, r, ro.ink.fixed_width > 0);

@@ -5,7 +5,11 @@
 namespace scribble {
 
 void report_progress(const ProgressCallback& cb, std::string_view stage, double fraction) {
-  if (cb && !cb(Progress{stage, fraction})) throw Cancelled();
+  if (!cb) return;
+  Progress p;
+  p.stage = stage;
+  p.fraction = fraction;
+  if (!cb(p)) throw Cancelled();
 }
 
 }  // namespace scribble

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/job_progress.hpp"
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
@@ -250,10 +251,40 @@ DensityMap calibrated_density(const DensityMap& dark, const Calibration& cal, bo
   return DensityMap(density.width(), density.height(), std::move(v));
 }
 
+// One render() call: its input, the photo's darkness and the progress of all its renders.
+struct Job {
+  const Image& image;
+  const DensityMap& dark;
+  detail::JobProgress progress;
+  double final_tour_cost = 0.0;  // per point, of the tour that follows the renders (if any)
+};
+
+// Relative cost of one render's stages per point, for the job's progress: stippling 1; a tour
+// with its kicks (2 per point) ~0.8, its construction and first local search alone ~0.15;
+// the other styles' nets ~0.05; a density division ~0.3 (measured at 160,000 points).
+constexpr double kFullTourCost = 0.8;
+constexpr double kQuickTourCost = 0.15;
+
+double connect_cost(const RenderOptions& o) {
+  const Style style = o.connect.style;
+  if (style_info(style).family == StyleFamily::kDensityDivision) return 0.0;
+  if (style != Style::kTsp) return 0.05;
+  return o.connect.tour.max_kicks == 0 ? kQuickTourCost : kFullTourCost;
+}
+
+double render_cost(const RenderOptions& o, double count) {
+  const bool divided = style_info(o.connect.style).family == StyleFamily::kDensityDivision;
+  return count * ((divided ? 0.3 : 1.0) + connect_cost(o));
+}
+
 // `options` resolved by render(): the style's pre-processing default, the ink target and the
 // pen in pixels (ink.fixed_width) are set, and so is every stage's progress callback.
-RenderResult render_once(const Image& image, const DensityMap& dark, const DensityMap& density,
-                         const RenderOptions& options, int count) {
+RenderResult render_once(Job& job, const DensityMap& density, const RenderOptions& options,
+                         int count) {
+  const double cost = render_cost(options, count);
+  job.progress.begin(cost, count, 1.0 - count * connect_cost(options) / cost);
+  const Image& image = job.image;
+  const DensityMap& dark = job.dark;
   RenderResult result;
   result.image_ink = dark.total();
   result.count = count;
@@ -293,9 +324,8 @@ double count_for_pen(const RenderResult& r, double alpha, double pen_px) {
 }
 
 // One render at the options' count, or, with a pen width, the count solved for equal ink.
-RenderResult render_for_ink(const Image& image, const DensityMap& dark, const DensityMap& density,
-                            const RenderOptions& options) {
-  RenderResult r = render_once(image, dark, density, options, options.stipple.count);
+RenderResult render_for_ink(Job& job, const DensityMap& density, const RenderOptions& options) {
+  RenderResult r = render_once(job, density, options, options.stipple.count);
   if (!(options.plot.pen_width_mm > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the style's power law coverage ~
   // n^alpha (StyleInfo::ink_exponent), then secant steps on log n.
@@ -309,7 +339,7 @@ RenderResult render_for_ink(const Image& image, const DensityMap& dark, const De
     const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
     if (n == static_cast<int>(n_prev)) break;
-    RenderResult next = render_once(image, dark, density, options, n);
+    RenderResult next = render_once(job, density, options, n);
     const double ratio = next.ink.measured_ratio;
     if (ratio > 0 && ratio != ratio_prev) {
       const double a = std::log(ratio / ratio_prev) / std::log(n / n_prev);
@@ -339,39 +369,32 @@ RenderOptions resolved(const RenderOptions& options, const Image& image) {
       throw OptionError("pen_width_mm", "is wider than a quarter of the drawing");
     }
   }
-  if (o.progress) set_stage_progress(o, o.progress);
   return o;
 }
 
 // Render k of N reports its stages as "stipple k/N" (plain names for a single render), with
 // `scale` ("coarse") for the reduced problem.
-void label_progress(RenderOptions& o, const ProgressCallback& progress, std::string_view scale,
-                    int k, int renders) {
-  if (!progress || (renders == 1 && scale.empty())) return;
+void label_progress(RenderOptions& o, Job& job, std::string_view scale, int k, int renders) {
   char tail[64] = "";
   if (renders > 1) {
     std::snprintf(tail, sizeof tail, "%s%.*s %d/%d", scale.empty() ? "" : " ",
                   static_cast<int>(scale.size()), scale.data(), k, renders);
-  } else {
+  } else if (!scale.empty()) {
     std::snprintf(tail, sizeof tail, " %.*s", static_cast<int>(scale.size()), scale.data());
   }
-  set_stage_progress(o, [progress, tail = std::string(tail)](const Progress& p) {
-    std::string stage(p.stage);
-    stage.append(tail);
-    return progress(Progress{stage, p.fraction});
-  });
+  set_stage_progress(o, job.progress.stages(tail));
 }
 
 // Renders with `passes` calibration passes, starting from `cal`, and returns the render closest
 // to the photo; `cal` is left at the corrections that made it.
-RenderResult calibrated_renders(const Image& image, const DensityMap& dark, RenderOptions opts,
-                                int passes, std::string_view scale, Calibration& cal) {
+RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::string_view scale,
+                                Calibration& cal) {
+  const DensityMap& dark = job.dark;
   const bool pre = *opts.preprocess;
   const int renders = passes + 1;
-  const ProgressCallback progress = opts.progress;
-  label_progress(opts, progress, scale, 1, renders);
+  label_progress(opts, job, scale, 1, renders);
   RenderResult r =
-      render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+      render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
   if (renders == 1) return r;
   // Keep the best render seen: a pass can overshoot where stipples rearrange.
   const double ink_exponent = style_info(opts.connect.style).ink_exponent;
@@ -382,8 +405,8 @@ RenderResult calibrated_renders(const Image& image, const DensityMap& dark, Rend
   opts.stipple.count = r.count;  // with a pen, the solved count is the next passes' first guess
   for (int k = 2; k <= renders; ++k) {
     update_calibration(cal, check, dark, ink_exponent);
-    label_progress(opts, progress, scale, k, renders);
-    r = render_for_ink(image, dark, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+    label_progress(opts, job, scale, k, renders);
+    r = render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
     check = check_tone(r, dark);  // the last render is only measured, not folded in
     if (check.mae() < best_mae) best = r, best_cal = cal, best_mae = check.mae();
   }
@@ -405,13 +428,16 @@ bool quick_tours(const RenderOptions& o) {
   return o.connect.style == Style::kTsp && o.connect.tour.max_kicks != 0;
 }
 
-RenderResult toured(RenderResult r, const Image& image, const RenderOptions& options) {
-  r.drawing = connect(r.stipples.points, image.width, image.height, options.connect);
+RenderResult toured(Job& job, RenderResult r, RenderOptions options) {
+  job.progress.begin(r.count * connect_cost(options), r.count, 0.0);
+  set_stage_progress(options, job.progress.stages(" final"));
+  r.drawing = connect(r.stipples.points, job.image.width, job.image.height, options.connect);
   r.ink = apply_equal_ink(r.drawing, options.ink);
   return r;
 }
 
-RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptions opts) {
+RenderResult best_render(Job& job, RenderOptions opts) {
+  const DensityMap& dark = job.dark;
   const int passes = opts.calibration.passes;
   const bool pen = opts.plot.pen_width_mm > 0.0;
   Calibration cal;
@@ -419,40 +445,46 @@ RenderResult best_render(const Image& image, const DensityMap& dark, RenderOptio
   if (pen) {
     // The count the pen needs, from one render at the first guess.
     RenderOptions first = opts;
-    label_progress(first, opts.progress, "estimate", 1, 1);
-    const RenderResult r = render_once(
-        image, dark, calibrated_density(dark, cal, *opts.preprocess, opts.preprocessing), first,
-        opts.stipple.count);
+    label_progress(first, job, "estimate", 1, 1);
+    job.progress.expect(render_cost(opts, n));
+    const RenderResult r =
+        render_once(job, calibrated_density(dark, cal, *opts.preprocess, opts.preprocessing), first,
+                    opts.stipple.count);
     n = std::clamp(
         count_for_pen(r, style_info(opts.connect.style).ink_exponent, opts.ink.fixed_width), 1.0,
         kMaxPenPoints);
     opts.stipple.count = static_cast<int>(std::lround(n));
   }
+  job.progress.expect(n * job.final_tour_cost);
   const double reduction = n / kCoarsePoints;
   if (reduction < kMinReduction || (passes == 0 && !pen)) {
-    return calibrated_renders(image, dark, opts, passes, "", cal);
+    job.progress.expect((passes + 1) * render_cost(opts, n));
+    return calibrated_renders(job, opts, passes, "", cal);
   }
   RenderOptions coarse = opts;
   coarse.stipple.count = static_cast<int>(std::lround(n / reduction));
   if (pen) coarse.ink.fixed_width *= std::sqrt(reduction);
-  const RenderResult small = calibrated_renders(image, dark, coarse, passes, "coarse", cal);
+  const int full_passes = std::min(passes, kFullPasses);
+  job.progress.expect((passes + 1) * render_cost(opts, coarse.stipple.count) +
+                      (full_passes + 1) * render_cost(opts, n));
+  const RenderResult small = calibrated_renders(job, coarse, passes, "coarse", cal);
   RenderOptions full = opts;
   if (pen) full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
   // One pass at full size refines the local correction at the real point spacing.
-  return calibrated_renders(image, dark, full, std::min(passes, kFullPasses), "", cal);
+  return calibrated_renders(job, full, full_passes, "", cal);
 }
 
 // Renders that are only measured (the pen estimate, the pen solve's steps, the calibration
 // passes) draw the tour with its construction and first local search only: on camera at
 // 160,000 points the kicks shorten it by 0.4 % and move MAE(2h) by 1e-4, yet take ~4/5 of
 // the tour's time. The render kept is then toured with the options asked for.
-RenderResult measured_render(const Image& image, const DensityMap& dark,
-                             const RenderOptions& opts) {
+RenderResult measured_render(Job& job, const RenderOptions& opts) {
   const bool measured = opts.calibration.passes > 0 || opts.plot.pen_width_mm > 0.0;
-  if (!measured || !quick_tours(opts)) return best_render(image, dark, opts);
+  if (!measured || !quick_tours(opts)) return best_render(job, opts);
   RenderOptions quick = opts;
   quick.connect.tour.max_kicks = 0;
-  return toured(best_render(image, dark, quick), image, opts);
+  job.final_tour_cost = connect_cost(opts);
+  return toured(job, best_render(job, quick), opts);
 }
 
 }  // namespace
@@ -463,7 +495,8 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   RenderOptions opts = resolved(options, image);
   opts.ink.target_ink = dark.total();
-  RenderResult r = measured_render(image, dark, opts);
+  Job job{image, dark, detail::JobProgress(opts.progress)};
+  RenderResult r = measured_render(job, opts);
   r.plot = plot(r.drawing, opts.plot);
   return r;
 }

@@ -118,5 +118,33 @@ TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
 }
 
+// A render with passes runs several renders and a final tour; its progress is one figure for
+// the whole job, which only grows and ends at 1, with the point count of each render.
+TEST(RenderOptions, OneProgressFigureRunsThroughTheWholeJob) {
+  const Image image = test::ramp_image(120, 100, 0.1, 0.9);
+  RenderOptions o;
+  o.connect.style = Style::kTsp;
+  o.stipple.count = 1500;
+  o.stipple.max_iterations = 6;
+  o.calibration.passes = 1;
+  std::vector<double> job;
+  std::vector<std::string> stages;
+  bool counted = true;
+  o.progress = [&](const Progress& p) {
+    job.push_back(p.job);
+    if (stages.empty() || stages.back() != p.stage) stages.emplace_back(p.stage);
+    counted = counted && p.points == 1500;
+    return true;
+  };
+  render(image, o);
+  ASSERT_GT(job.size(), 10u);
+  EXPECT_GE(job.front(), 0.0);
+  for (std::size_t i = 1; i < job.size(); ++i) ASSERT_GE(job[i], job[i - 1]) << i;
+  EXPECT_NEAR(job.back(), 1.0, 1e-9);
+  EXPECT_TRUE(counted);
+  EXPECT_EQ(stages.front(), "stipple 1/2");
+  EXPECT_EQ(stages.back(), "tour final");
+}
+
 }  // namespace
 }  // namespace scribble
