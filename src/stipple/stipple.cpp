@@ -117,7 +117,8 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
   const double n = static_cast<double>(sites.size());
   const double target = integ.total() / n;
   std::vector<double> weights(sites.size(), 0.0);
-  const auto poll = [&] { report_progress(o.progress, kStage, progress_of(result.iterations, o)); };
+  int done = 0;  // work units reported: Lloyd iterations, then the balancing
+  const auto poll = [&] { report_progress(o.progress, kStage, progress_of(done, o)); };
   auto solve = [&](double tolerance, double cg_tolerance, int steps) {
     const auto s = detail::solve_weights(integ, sites, weights, target, tolerance, cg_tolerance,
                                          steps, eval, poll);
@@ -142,7 +143,8 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
     } else {
       solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps);
     }
-    report_progress(o.progress, kStage, progress_of(result.iterations, o));
+    done = result.iterations;
+    poll();
     if (moved < o.tolerance) break;
   }
   // Make the ordinary Voronoi cells of the result equal too (this needs no weights), then
@@ -152,7 +154,8 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
     const auto b = detail::balance_voronoi(integ, sites, target, kBalanceTolerance,
                                            o.balance_passes, voronoi, poll);
     result.newton_steps += b.steps;
-    report_progress(o.progress, kStage, progress_of(result.iterations + 1, o));
+    done = result.iterations + 1;
+    poll();
     std::fill(weights.begin(), weights.end(), 0.0);
   }
   solve(o.capacity_tolerance, std::min(1e-2, 0.1 * o.capacity_tolerance), kFinalNewtonSteps);
