@@ -13,7 +13,8 @@ class JobProgress {
  public:
   explicit JobProgress(ProgressCallback callback) : callback_(std::move(callback)) {}
 
-  // Work of this cost is planned (it adds to the total the job fraction is measured against).
+  // Work of this cost is planned (it adds to the total the job fraction is measured against;
+  // a negative cost corrects an earlier plan).
   void expect(double cost) { planned_ += cost; }
   // A piece of work of `cost` on `points` points begins. Its first stage (stippling, or the
   // density division) takes `first_share` of it, the stages after it (connect, tour) the rest.

@@ -268,6 +268,7 @@ constexpr double kQuickTourCost = 0.15;
 double connect_cost(const RenderOptions& o) {
   const Style style = o.connect.style;
   if (style_info(style).family == StyleFamily::kDensityDivision) return 0.0;
+  if (style == Style::kStipples) return 0.0;
   if (style != Style::kTsp) return 0.05;
   return o.connect.tour.max_kicks == 0 ? kQuickTourCost : kFullTourCost;
 }
@@ -339,6 +340,7 @@ RenderResult render_for_ink(Job& job, const DensityMap& density, const RenderOpt
     const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
     if (n == static_cast<int>(n_prev)) break;
+    job.progress.expect(render_cost(options, n));  // a step the job's plan did not count
     RenderResult next = render_once(job, density, options, n);
     const double ratio = next.ink.measured_ratio;
     if (ratio > 0 && ratio != ratio_prev) {
@@ -436,6 +438,8 @@ RenderResult toured(Job& job, RenderResult r, RenderOptions options) {
   return r;
 }
 
+constexpr double kPenRestGuess = 50.0;  // A4 with a 0.3 mm pen: ~70 times the estimate
+
 RenderResult best_render(Job& job, RenderOptions opts) {
   const DensityMap& dark = job.dark;
   const int passes = opts.calibration.passes;
@@ -446,7 +450,9 @@ RenderResult best_render(Job& job, RenderOptions opts) {
     // The count the pen needs, from one render at the first guess.
     RenderOptions first = opts;
     label_progress(first, job, "estimate", 1, 1);
-    job.progress.expect(render_cost(opts, n));
+    // Until the count is known, the rest of the job is planned as kPenRestGuess estimates.
+    const double estimate = render_cost(opts, n);
+    job.progress.expect((1.0 + kPenRestGuess) * estimate);
     const RenderResult r =
         render_once(job, calibrated_density(dark, cal, *opts.preprocess, opts.preprocessing), first,
                     opts.stipple.count);
@@ -454,6 +460,7 @@ RenderResult best_render(Job& job, RenderOptions opts) {
         count_for_pen(r, style_info(opts.connect.style).ink_exponent, opts.ink.fixed_width), 1.0,
         kMaxPenPoints);
     opts.stipple.count = static_cast<int>(std::lround(n));
+    job.progress.expect(-kPenRestGuess * estimate);
   }
   job.progress.expect(n * job.final_tour_cost);
   const double reduction = n / kCoarsePoints;
@@ -469,7 +476,11 @@ RenderResult best_render(Job& job, RenderOptions opts) {
                       (full_passes + 1) * render_cost(opts, n));
   const RenderResult small = calibrated_renders(job, coarse, passes, "coarse", cal);
   RenderOptions full = opts;
-  if (pen) full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
+  if (pen) {
+    full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
+    const double more = full.stipple.count - n;  // the plan counted n points
+    job.progress.expect((full_passes + 1) * render_cost(opts, more) + more * job.final_tour_cost);
+  }
   // One pass at full size refines the local correction at the real point spacing.
   return calibrated_renders(job, full, full_passes, "", cal);
 }

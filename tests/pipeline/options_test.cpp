@@ -2,6 +2,7 @@
 // name the field, and render() resolves the cross-stage values (pen, page, pre-processing).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -82,12 +83,18 @@ TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   o.calibration.passes = 1;
   o.stipple.max_iterations = 8;
   bool coarse = false;
-  o.progress = [&coarse](const Progress& p) {
+  double job = 0.0, drop = 0.0;
+  o.progress = [&](const Progress& p) {
     coarse = coarse || p.stage.find("coarse") != std::string_view::npos;
+    drop = std::max(drop, job - p.job);
+    job = p.job;
     return true;
   };
   const RenderResult r = render(image, o);
   EXPECT_TRUE(coarse) << "no stage ran on the reduced problem";
+  // The plan is corrected as the pen's count is found: the job's figure barely steps back.
+  EXPECT_LT(drop, 0.05);
+  EXPECT_NEAR(job, 1.0, 0.01);
   EXPECT_GT(r.count, 25000);
   EXPECT_NEAR(r.ink.width, 0.88, 1e-9);
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
