@@ -16,7 +16,9 @@
 namespace scribble::detail {
 
 struct Multigrid::Level {
-  Eigen::SparseMatrix<double> a;
+  const Eigen::SparseMatrix<double>* given = nullptr;  // the finest level's, else `owned`
+  Eigen::SparseMatrix<double> owned;
+  const Eigen::SparseMatrix<double>& a() const { return given != nullptr ? *given : owned; }
   Eigen::VectorXd inv_diag;
   std::vector<int> aggregate;  // of each node, in the next coarser level
   int coarse_size = 0;
@@ -89,38 +91,63 @@ int aggregate(const Eigen::SparseMatrix<double>& a, std::vector<int>& agg) {
   return count;
 }
 
-// P^T A P for the piecewise-constant P of `agg`: the couplings summed per pair of aggregates.
+// P^T A P for the piecewise-constant P of `agg`: the couplings summed per pair of aggregates,
+// assembled column by column with a dense accumulator (no triplet list: at 10^6 points of the
+// balancing's distance-2 Laplacian that list alone would be ~300 MB).
 Eigen::SparseMatrix<double> galerkin(const Eigen::SparseMatrix<double>& a,
                                      const std::vector<int>& agg, int count) {
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(a.nonZeros());
-  for (int j = 0; j < a.outerSize(); ++j) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it) {
-      t.emplace_back(agg[it.row()], agg[j], it.value());
+  // The fine columns of each aggregate.
+  std::vector<int> start(static_cast<std::size_t>(count) + 1, 0), members(agg.size());
+  for (int g : agg) ++start[g + 1];
+  for (int c = 0; c < count; ++c) start[c + 1] += start[c];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int j = 0; j < static_cast<int>(agg.size()); ++j) members[fill[agg[j]]++] = j;
+
+  Eigen::SparseMatrix<double> coarse(count, count);
+  coarse.reserve(a.nonZeros() / 4);  // a guess; insertBack grows it
+  std::vector<double> sum(static_cast<std::size_t>(count), 0.0);
+  std::vector<char> seen(static_cast<std::size_t>(count), 0);
+  std::vector<int> touched;
+  for (int c = 0; c < count; ++c) {
+    touched.clear();
+    for (int k = start[c]; k < start[c + 1]; ++k) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(a, members[k]); it; ++it) {
+        const int r = agg[it.row()];
+        if (!seen[r]) seen[r] = 1, touched.push_back(r);
+        sum[r] += it.value();
+      }
+    }
+    std::sort(touched.begin(), touched.end());
+    coarse.startVec(c);
+    for (int r : touched) {
+      coarse.insertBack(r, c) = sum[r];
+      sum[r] = 0.0;
+      seen[r] = 0;
     }
   }
-  Eigen::SparseMatrix<double> coarse(count, count);
-  coarse.setFromTriplets(t.begin(), t.end());
+  coarse.finalize();
+  coarse.makeCompressed();
   return coarse;
 }
 
 }  // namespace
 
 Multigrid::Multigrid(const Eigen::SparseMatrix<double>& a) {
-  levels_.push_back({a, inverse_diagonal(a), {}, 0});
-  while (levels_.back().a.rows() > kCoarsestSize && static_cast<int>(levels_.size()) < kMaxLevels) {
+  levels_.push_back({&a, {}, inverse_diagonal(a), {}, 0});
+  while (levels_.back().a().rows() > kCoarsestSize &&
+         static_cast<int>(levels_.size()) < kMaxLevels) {
     Level& fine = levels_.back();
     std::vector<int> agg;
-    const int count = aggregate(fine.a, agg);
-    if (count >= 0.9 * static_cast<double>(fine.a.rows())) break;  // no longer coarsening
-    Eigen::SparseMatrix<double> coarse = galerkin(fine.a, agg, count);
+    const int count = aggregate(fine.a(), agg);
+    if (count >= 0.9 * static_cast<double>(fine.a().rows())) break;  // no longer coarsening
+    Eigen::SparseMatrix<double> coarse = galerkin(fine.a(), agg, count);
     fine.aggregate = std::move(agg);
     fine.coarse_size = count;
     Eigen::VectorXd inv = inverse_diagonal(coarse);
-    levels_.push_back({std::move(coarse), std::move(inv), {}, 0});
+    levels_.push_back({nullptr, std::move(coarse), std::move(inv), {}, 0});
   }
   // Dense Cholesky of the coarsest matrix plus a relative 1e-10 on the diagonal (its kernel).
-  Eigen::MatrixXd dense(levels_.back().a);
+  Eigen::MatrixXd dense(levels_.back().a());
   double scale = 0.0;
   for (int i = 0; i < dense.rows(); ++i) scale = std::max(scale, dense(i, i));
   for (int i = 0; i < dense.rows(); ++i) dense(i, i) += 1e-10 * (scale > 0.0 ? scale : 1.0);
@@ -139,15 +166,15 @@ Eigen::VectorXd Multigrid::cycle(std::size_t l, const Eigen::VectorXd& b) const 
   const Level& level = levels_[l];
   Eigen::VectorXd x = kSmootherDamping * level.inv_diag.cwiseProduct(b);
   for (int s = 1; s < kSmootherSweeps; ++s) {
-    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a * x);
+    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a() * x);
   }
-  const Eigen::VectorXd residual = b - level.a * x;
+  const Eigen::VectorXd residual = b - level.a() * x;
   Eigen::VectorXd restricted = Eigen::VectorXd::Zero(level.coarse_size);
   for (int i = 0; i < residual.size(); ++i) restricted[level.aggregate[i]] += residual[i];
   const Eigen::VectorXd coarse = cycle(l + 1, restricted);
   for (int i = 0; i < x.size(); ++i) x[i] += coarse[level.aggregate[i]];
   for (int s = 0; s < kSmootherSweeps; ++s) {
-    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a * x);
+    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a() * x);
   }
   return x;
 }

@@ -12,7 +12,8 @@
 namespace scribble::detail {
 
 // The multigrid hierarchy of one symmetric positive semi-definite matrix whose kernel is the
-// constants on each connected component (both triangles stored).
+// constants on each connected component (both triangles stored). Refers to `a` (not a copy,
+// which at 10^6 points would be ~100-250 MB): `a` must outlive the hierarchy.
 class Multigrid {
  public:
   explicit Multigrid(const Eigen::SparseMatrix<double>& a);

@@ -150,6 +150,7 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
   // Make the ordinary Voronoi cells of the result equal too (this needs no weights), then
   // solve the power weights of the moved sites from 0 (they stay close to 0).
   if (o.balance_passes > 0) {
+    eval = CellEvaluation{};  // re-made by the final solve; the balancing needs the memory
     CellEvaluation voronoi;
     const auto b = detail::balance_voronoi(integ, sites, target, kBalanceTolerance,
                                            o.balance_passes, voronoi, poll);

@@ -82,6 +82,7 @@ bool newton_direction(const CellEvaluation& eval, double target, double cg_toler
   }
   Eigen::SparseMatrix<double> hessian(n, n);
   hessian.setFromTriplets(triplets.begin(), triplets.end());
+  std::vector<Eigen::Triplet<double>>().swap(triplets);  // not needed while solving
   Eigen::VectorXd rhs(n);
   for (int i = 0; i < n; ++i) rhs[i] = target - eval.cells[i].mass;
   return solve_laplacian(hessian, rhs, cg_tolerance, delta);
@@ -180,10 +181,11 @@ WeightSolve balance_voronoi(const CellIntegrator& integrator, std::vector<Point>
   const double ymax = std::nextafter(static_cast<double>(integrator.height()), 0.0);
   std::vector<Point> trial(sites.size());
   CellEvaluation trial_eval;
-  std::vector<Eigen::Triplet<double>> triplets;
   while (out.max_error > tolerance && out.steps < max_steps) {
     if (poll) poll();
-    triplets.clear();
+    // The balancing holds the most memory of the stippling (~1.5 KB per point): every
+    // intermediate is freed as soon as the next one is built.
+    std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(8 * eval.couplings.size());
     for (const auto& c : eval.couplings) {
       const Point xi = sites[c.i], xj = sites[c.j];
@@ -202,13 +204,17 @@ WeightSolve balance_voronoi(const CellIntegrator& integrator, std::vector<Point>
     }
     Eigen::SparseMatrix<double> jac(n, 2 * n);
     jac.setFromTriplets(triplets.begin(), triplets.end());
-    const Eigen::SparseMatrix<double> jac_t = jac.transpose();
-    // 1^T J = 0 (moving sites keeps the total): J J^T has the constants as its kernel.
-    Eigen::SparseMatrix<double> normal = jac * jac_t;
-    Eigen::VectorXd rhs(n), y;
-    for (int i = 0; i < n; ++i) rhs[i] = target - eval.cells[i].mass;
-    if (!solve_laplacian(normal, rhs, std::min(1e-2, 0.1 * tolerance), y)) break;
-    const Eigen::VectorXd step = jac_t * y;
+    std::vector<Eigen::Triplet<double>>().swap(triplets);
+    Eigen::VectorXd step;
+    {
+      // 1^T J = 0 (moving sites keeps the total): J J^T has the constants as its kernel.
+      Eigen::SparseMatrix<double> normal = jac * Eigen::SparseMatrix<double>(jac.transpose());
+      Eigen::VectorXd rhs(n), y;
+      for (int i = 0; i < n; ++i) rhs[i] = target - eval.cells[i].mass;
+      if (!solve_laplacian(normal, rhs, std::min(1e-2, 0.1 * tolerance), y)) break;
+      step = jac.transpose() * y;
+    }
+    jac = Eigen::SparseMatrix<double>();
     const bool accepted = damped_step(eval, target, keep, 1e-4, trial_eval, out, [&](double alpha) {
       for (int i = 0; i < n; ++i) {
         trial[i] = {std::clamp(sites[i].x + alpha * step[2 * i], 0.0, xmax),
