@@ -101,14 +101,20 @@ TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   EXPECT_EQ(r.drawing.dots.size(), static_cast<std::size_t>(r.count));
 }
 
-// The renders that are only measured use quick tours; the one returned is toured as asked.
-TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
-  const Image image = test::ramp_image(120, 100, 0.1, 0.9);
+// 1500 points and one calibration pass: two renders, then the final tour.
+RenderOptions small_tsp_with_a_pass() {
   RenderOptions o;
   o.connect.style = Style::kTsp;
   o.stipple.count = 1500;
   o.stipple.max_iterations = 6;
   o.calibration.passes = 1;
+  return o;
+}
+
+// The renders that are only measured use quick tours; the one returned is toured as asked.
+TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
+  const Image image = test::ramp_image(120, 100, 0.1, 0.9);
+  RenderOptions o = small_tsp_with_a_pass();
   const RenderResult r = render(image, o);
   ASSERT_EQ(r.drawing.lines.size(), 1u);
   const std::vector<Point>& drawn = r.drawing.lines[0].points;
@@ -129,11 +135,7 @@ TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
 // the whole job, which only grows and ends at 1, with the point count of each render.
 TEST(RenderOptions, OneProgressFigureRunsThroughTheWholeJob) {
   const Image image = test::ramp_image(120, 100, 0.1, 0.9);
-  RenderOptions o;
-  o.connect.style = Style::kTsp;
-  o.stipple.count = 1500;
-  o.stipple.max_iterations = 6;
-  o.calibration.passes = 1;
+  RenderOptions o = small_tsp_with_a_pass();
   std::vector<double> job;
   std::vector<std::string> stages;
   bool counted = true;
