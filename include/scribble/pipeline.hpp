@@ -72,7 +72,10 @@ struct RenderOptions {
   // Placement on the page; plot.pen_width_mm > 0 gives a real pen, so the count is solved.
   PlotOptions plot;
   CalibrationOptions calibration;
-  // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N".
+  // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N"
+  // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "tour final" for
+  // the kept render's tour), with Progress::job the whole job's fraction and Progress::points
+  // the render's count. With tsp, the renders that are only measured use tours without kicks.
   ProgressCallback progress;
   // Checks every stage's options (OptionError naming the field, as each stage's validate()).
   void validate() const;

@@ -260,8 +260,9 @@ struct Job {
 };
 
 // Relative cost of one render's stages per point, for the job's progress: stippling 1; a tour
-// with its kicks (2 per point) ~0.8, its construction and first local search alone ~0.15;
-// the other styles' nets ~0.05; a density division ~0.3 (measured at 160,000 points).
+// with its kicks (2 per point) ~0.8, its construction and first local search alone ~0.15
+// (both measured at 160,000 points); the other styles' nets ~0.05 and a density division ~0.3
+// (estimates: they are small next to the stippling).
 constexpr double kFullTourCost = 0.8;
 constexpr double kQuickTourCost = 0.15;
 
