@@ -18,7 +18,7 @@ ProgressCallback JobProgress::stages(std::string tail) {
 }
 
 bool JobProgress::report(const Progress& p, const std::string& tail) {
-  const bool first = p.stage == "stipple" || p.stage == "divide";
+  const bool first = p.stage == "stipple";
   const double f = std::clamp(p.fraction, 0.0, 1.0);
   const double within = first ? first_share_ * f : first_share_ + (1.0 - first_share_) * f;
   const std::string stage = std::string(p.stage) + tail;

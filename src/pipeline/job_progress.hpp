@@ -16,8 +16,9 @@ class JobProgress {
   // Work of this cost is planned (it adds to the total the job fraction is measured against;
   // a negative cost corrects an earlier plan).
   void expect(double cost) { planned_ += cost; }
-  // A piece of work of `cost` on `points` points begins. Its first stage (stippling, or the
-  // density division) takes `first_share` of it, the stages after it (connect, tour) the rest.
+  // A piece of work of `cost` on `points` points begins. Its stippling takes `first_share` of
+  // it, the stages after it (connect, tour) the rest. (The density division reports no
+  // progress of its own: its pieces show as they end.)
   void begin(double cost, int points, double first_share);
   // The callback for the stages: their names get `tail` appended ("stipple" + " coarse 2/3"),
   // and the job fraction and point count are filled in. Empty when the job has no callback.
