@@ -64,7 +64,7 @@ struct Job {
 RenderOptions on_page(Style style, const char* page, bool landscape, double pen_mm) {
   RenderOptions o;
   o.connect.style = style;
-  o.plot.page = parse_page(page, landscape, 10.0);
+  o.plot.page = parse_page(page, landscape);
   o.plot.pen_width_mm = pen_mm;
   return o;
 }

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   using namespace scribble;
   const int n = argc > 1 ? std::atoi(argv[1]) : 10000;
   const Image image = load_image(std::string(SCRIBBLE_SHARED_DIR) + "/images/camera.png");
-  const Page a4 = parse_page("a4", false, 10.0);
+  const Page a4 = parse_page("a4");
   Drawing frame;
   frame.width = image.width, frame.height = image.height;
   const double mm = page_scale(frame, a4);

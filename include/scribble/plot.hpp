@@ -3,9 +3,11 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scribble/drawing.hpp"
+#include "scribble/units.hpp"
 
 namespace scribble {
 
@@ -37,22 +39,57 @@ struct StrokeOptions {
 // would travel further, the given strokes are only reordered, or kept as they are.
 Drawing optimize_strokes(const Drawing& drawing, const StrokeOptions& options = {});
 
-// A physical page: the drawing is scaled to fit inside the margins, centred.
-struct Page {
-  double width_mm = 0.0;  // 0: no page; the drawing's own aspect at PlotOptions width
-  double height_mm = 0.0;
-  double margin_mm = 10.0;
+// Where the drawing sits inside the margins along one side of the page.
+enum class Align { kCentre, kStart, kEnd };  // start: left or top; end: right or bottom
+
+struct Margins {
+  double top = 10.0, right = 10.0, bottom = 10.0, left = 10.0;  // mm
 };
 
-// "a4", "a3", "a5", "letter", "legal", "tabloid" or "WxH" / "WxHmm" (millimetres);
-// landscape swaps the sides. Throws OptionError("page" or "margin_mm", ...) otherwise.
-Page parse_page(const std::string& name, bool landscape, double margin_mm);
+// A physical page: the drawing (turned by `rotate`) is scaled to fit inside the margins and
+// aligned there (centred by default).
+struct Page {
+  double width_mm = 0.0;
+  double height_mm = 0.0;
+  Margins margin_mm;
+  Align align_x = Align::kCentre;
+  Align align_y = Align::kCentre;
+  int rotate = 0;  // the drawing turned clockwise on the page: 0, 90, 180 or 270 degrees
+  LengthUnit unit = LengthUnit::kMm;  // the unit the page is measured in (reports use it)
+
+  // Throws OptionError("margin_mm", "rotate" or "page") unless the margins are >= 0 and leave
+  // room on the page, the turn is a quarter turn, and the sides are positive and physical.
+  void validate() const;
+};
+
+// Page names: a0..a6, b4, b5, letter, legal, tabloid (= ledger), or "WxH" with a unit after
+// either number ("210x297mm", "11x17in", "30x20cm"; a bare number is mm), case-insensitive.
+// Landscape puts the longer side across. Throws OptionError("page", ...) otherwise.
+Page parse_page(std::string_view name, bool landscape = false);
+// "10", "1cm" (all sides), "1cm 2cm" (top/bottom, left/right), "a b c" (top, sides, bottom) or
+// "top right bottom left", as CSS; separated by spaces or commas. Throws OptionError("margin_mm").
+Margins parse_margins(std::string_view text);
+// "centre"/"center", "top", "bottom", "left", "right" or a corner such as "top-left" (the
+// unnamed side stays centred). Throws OptionError("align", ...).
+void parse_align(std::string_view text, Page& page);
+
+// Where a W x H frame lands on `page` (page millimetres): turned, fitted, aligned.
+Placement placement_on_page(double width, double height, const Page& page);
 
 // Millimetres per drawing unit when `drawing` is placed on `page`.
 double page_scale(const Drawing& drawing, const Page& page);
 
 // The drawing transformed into page millimetres (frame = the page; width in mm).
 Drawing place_on_page(const Drawing& drawing, const Page& page);
+
+// A dot of `diameter` as a pen of `pen_width` draws it: a tap (pen down and up in place: a
+// stroke of two equal points) when the dot is no wider than the pen, else a spiral from the
+// centre out to (diameter - pen_width) / 2 with turns 0.8 pen widths apart, and one turn there.
+// The pen's path stays inside the dot and its ink fills the disc.
+Polyline pen_dot(const Point& centre, double diameter, double pen_width);
+
+// `drawing` with every dot drawn by pen_dot, in order, after the lines; line width = the pen.
+Drawing dots_as_pen_strokes(const Drawing& drawing, double pen_width);
 
 // Speeds behind the plot-time estimate.
 struct PlotSpeeds {
@@ -77,6 +114,8 @@ struct PlotOptions {
   // count so that this pen lays down the image's ink).
   double pen_width_mm = 0.0;
   bool optimize = true;  // optimize_strokes: fewest pen lifts, shorter pen-up travel
+  // With a pen: dots become pen strokes (dots_as_pen_strokes), as the plotter draws them.
+  bool pen_dots = true;
   PlotSpeeds speeds;
 
   // Throws OptionError naming the field unless every value is finite and in range.
@@ -90,11 +129,12 @@ struct PlotResult {
   // As a plotter draws it: on the page (mm, frame = the page, origin its top-left corner,
   // where the pen starts and ends), or in the drawing's own units without a page.
   Drawing drawing;
-  double mm_per_unit = 0.25;  // of `drawing`: 1 on a page
-  double width_mm = 0.0;      // physical width of `drawing`'s frame
-  PlotStats before;           // mm: placed, before optimising
-  PlotStats after;            // mm: `drawing` as it is written
-  double seconds = 0.0;       // plot_seconds(after, speeds)
+  double mm_per_unit = 0.25;           // of `drawing`: 1 on a page
+  std::optional<Placement> placement;  // on a page: where the source frame lies
+  double width_mm = 0.0;               // physical width of `drawing`'s frame
+  PlotStats before;                    // mm: placed, before optimising
+  PlotStats after;                     // mm: `drawing` as it is written
+  double seconds = 0.0;                // plot_seconds(after, speeds)
 };
 
 // The plot stage: places the drawing, optimises its strokes and measures it. Every front end

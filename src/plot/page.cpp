@@ -1,9 +1,13 @@
-// Pages and layers: the drawing is scaled to fit inside the page margins and centred.
+// Pages and layers: the drawing is turned, scaled to fit inside the page margins and aligned.
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble {
@@ -11,86 +15,196 @@ namespace {
 
 struct NamedPage {
   const char* name;
-  double w, h;
+  double w, h;  // mm, portrait
+  LengthUnit unit;
 };
 constexpr NamedPage kPages[] = {
-    {"a5", 148, 210},         {"a4", 210, 297},        {"a3", 297, 420},         {"a2", 420, 594},
-    {"letter", 215.9, 279.4}, {"legal", 215.9, 355.6}, {"tabloid", 279.4, 431.8}};
+    {"a0", 841, 1189, LengthUnit::kMm},        {"a1", 594, 841, LengthUnit::kMm},
+    {"a2", 420, 594, LengthUnit::kMm},         {"a3", 297, 420, LengthUnit::kMm},
+    {"a4", 210, 297, LengthUnit::kMm},         {"a5", 148, 210, LengthUnit::kMm},
+    {"a6", 105, 148, LengthUnit::kMm},         {"b4", 250, 353, LengthUnit::kMm},
+    {"b5", 176, 250, LengthUnit::kMm},         {"letter", 215.9, 279.4, LengthUnit::kIn},
+    {"legal", 215.9, 355.6, LengthUnit::kIn},  {"tabloid", 279.4, 431.8, LengthUnit::kIn},
+    {"ledger", 279.4, 431.8, LengthUnit::kIn},
+};
+
+std::string lower(std::string_view text) {
+  std::string s(text);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string page_names() {
+  std::string names;
+  for (const NamedPage& p : kPages) names += std::string(p.name) + ", ";
+  return names + "or WxH with a unit (210x297mm, 11x17in)";
+}
+
+// "WxH", each number with an optional unit; a unit on the second side only applies to both.
+bool parse_sides(const std::string& s, Page& page) {
+  const auto x = s.find('x');
+  if (x == std::string::npos || s.find('x', x + 1) != std::string::npos) return false;
+  std::string w = s.substr(0, x), h = s.substr(x + 1);
+  const auto unit_start = [](const std::string& t) {
+    return t.find_first_not_of("0123456789.+-e ");
+  };
+  if (unit_start(w) == std::string::npos && unit_start(h) != std::string::npos) {
+    w += h.substr(unit_start(h));
+  }
+  try {
+    const Length lw = parse_length(w, "page"), lh = parse_length(h, "page");
+    page.width_mm = lw.mm;
+    page.height_mm = lh.mm;
+    page.unit = lh.unit;
+  } catch (const OptionError&) {
+    return false;
+  }
+  return true;
+}
+
+double align_offset(Align a, double room) {
+  return a == Align::kStart ? 0.0 : a == Align::kEnd ? room : 0.5 * room;
+}
 
 }  // namespace
 
-Page parse_page(const std::string& name, bool landscape, double margin_mm) {
+void Page::validate() const {
+  if (!(width_mm > 0 && height_mm > 0 && width_mm <= limits::kMaxPhysicalMm &&
+        height_mm <= limits::kMaxPhysicalMm)) {
+    throw OptionError("page", "sides must be positive and at most 100 m");
+  }
+  const Margins& m = margin_mm;
+  const bool finite = std::isfinite(m.top + m.right + m.bottom + m.left);
+  if (!finite || !(std::min({m.top, m.right, m.bottom, m.left}) >= 0) ||
+      !(m.left + m.right < width_mm) || !(m.top + m.bottom < height_mm)) {
+    throw OptionError("margin_mm", "must be at least 0 and leave room on the page (" +
+                                       format_length(width_mm, unit) + " x " +
+                                       format_length(height_mm, unit) + ")");
+  }
+  if (rotate != 0 && rotate != 90 && rotate != 180 && rotate != 270) {
+    throw OptionError("rotate", "must be 0, 90, 180 or 270 degrees");
+  }
+}
+
+Page parse_page(std::string_view name, bool landscape) {
   Page page;
-  std::string lower = name;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string s = lower(name);
   bool found = false;
   for (const NamedPage& p : kPages) {
-    if (lower == p.name) page.width_mm = p.w, page.height_mm = p.h, found = true;
+    if (s == p.name) page.width_mm = p.w, page.height_mm = p.h, page.unit = p.unit, found = true;
   }
-  if (!found) {
-    std::string s = lower;
-    if (s.size() > 2 && s.compare(s.size() - 2, 2, "mm") == 0) s.resize(s.size() - 2);
-    const auto x = s.find('x');
-    try {
-      std::size_t u1 = 0, u2 = 0;
-      if (x == std::string::npos) throw std::invalid_argument("no x");
-      page.width_mm = std::stod(s.substr(0, x), &u1);
-      page.height_mm = std::stod(s.substr(x + 1), &u2);
-      if (u1 != x || u2 != s.size() - x - 1) throw std::invalid_argument("junk");
-    } catch (const std::exception&) {
-      throw OptionError(
-          "page", "expected a4, a3, a5, a2, letter, legal, tabloid or WxHmm, got '" + name + "'");
-    }
+  if (!found && !parse_sides(s, page)) {
+    throw OptionError("page", "expected " + page_names() + ", got '" + std::string(name) + "'");
   }
-  if (!(page.width_mm > 0 && page.height_mm > 0 && page.width_mm < 1e5 && page.height_mm < 1e5)) {
-    throw OptionError("page", "sides must be positive and below 100 m");
+  if (!(page.width_mm > 0 && page.height_mm > 0) || page.width_mm > limits::kMaxPhysicalMm ||
+      page.height_mm > limits::kMaxPhysicalMm) {
+    throw OptionError("page",
+                      "sides must be positive and at most 100 m, got '" + std::string(name) + "'");
   }
   if (landscape != (page.width_mm > page.height_mm)) std::swap(page.width_mm, page.height_mm);
-  if (!(margin_mm >= 0) || 2 * margin_mm >= std::min(page.width_mm, page.height_mm)) {
-    throw OptionError("margin_mm", "must be at least 0 and leave room on the page");
-  }
-  page.margin_mm = margin_mm;
   return page;
 }
 
+Margins parse_margins(std::string_view text) {
+  std::vector<double> v;
+  std::string item;
+  const std::string s = std::string(text) + " ";
+  for (char c : s) {
+    if (c == ' ' || c == ',' || c == '\t') {
+      if (!item.empty()) v.push_back(parse_length(item, "margin_mm").mm);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  Margins m;
+  switch (v.size()) {
+    case 1:
+      m = {v[0], v[0], v[0], v[0]};
+      break;
+    case 2:
+      m = {v[0], v[1], v[0], v[1]};
+      break;
+    case 3:
+      m = {v[0], v[1], v[2], v[1]};
+      break;
+    case 4:
+      m = {v[0], v[1], v[2], v[3]};
+      break;
+    default:
+      throw OptionError("margin_mm", "expected 1 to 4 lengths (top right bottom left), got '" +
+                                         std::string(text) + "'");
+  }
+  return m;
+}
+
+void parse_align(std::string_view text, Page& page) {
+  const std::string s = lower(text);
+  Align x = Align::kCentre, y = Align::kCentre;
+  bool ok = !s.empty();
+  std::string part;
+  for (std::size_t i = 0; ok && i <= s.size(); ++i) {
+    if (i < s.size() && s[i] != '-' && s[i] != ' ') {
+      part += s[i];
+      continue;
+    }
+    if (part == "top")
+      y = Align::kStart;
+    else if (part == "bottom")
+      y = Align::kEnd;
+    else if (part == "left")
+      x = Align::kStart;
+    else if (part == "right")
+      x = Align::kEnd;
+    else if (part != "centre" && part != "center" && part != "middle")
+      ok = false;
+    part.clear();
+  }
+  if (!ok) {
+    throw OptionError("align",
+                      "expected centre, top, bottom, left, right or a corner such as "
+                      "top-left, got '" +
+                          std::string(text) + "'");
+  }
+  page.align_x = x;
+  page.align_y = y;
+}
+
+Placement placement_on_page(double width, double height, const Page& page) {
+  Placement pl;
+  pl.source_width = width;
+  pl.source_height = height;
+  pl.rotate = page.rotate;
+  const bool turned = page.rotate == 90 || page.rotate == 270;
+  const double w = turned ? height : width, h = turned ? width : height;
+  const Margins& m = page.margin_mm;
+  const double room_w = page.width_mm - m.left - m.right;
+  const double room_h = page.height_mm - m.top - m.bottom;
+  pl.scale = std::min(room_w / w, room_h / h);
+  pl.x = m.left + align_offset(page.align_x, room_w - pl.scale * w);
+  pl.y = m.top + align_offset(page.align_y, room_h - pl.scale * h);
+  return pl;
+}
+
 double page_scale(const Drawing& d, const Page& page) {
-  const double w = page.width_mm - 2 * page.margin_mm, h = page.height_mm - 2 * page.margin_mm;
-  return std::min(w / d.width, h / d.height);
+  return placement_on_page(d.width, d.height, page).scale;
 }
 
 Drawing place_on_page(const Drawing& d, const Page& page) {
-  const double s = page_scale(d, page);
-  const double ox = 0.5 * (page.width_mm - s * d.width);
-  const double oy = 0.5 * (page.height_mm - s * d.height);
-  Drawing out;
-  out.width = page.width_mm;
-  out.height = page.height_mm;
-  out.line_width = d.line_width * s;
-  out.dot_diameter = d.dot_diameter * s;
-  auto map = [&](const Point& p) { return Point{ox + s * p.x, oy + s * p.y}; };
-  out.lines.reserve(d.lines.size());
-  for (const Polyline& l : d.lines) {
-    Polyline m{{}, l.closed};
-    m.points.reserve(l.points.size());
-    for (const Point& p : l.points) m.points.push_back(map(p));
-    out.lines.push_back(std::move(m));
-  }
-  for (const Point& p : d.dots) out.dots.push_back(map(p));
-  return out;
+  return place(d, placement_on_page(d.width, d.height, page), page.width_mm, page.height_mm);
 }
 
 std::vector<Drawing> split_layers(const Drawing& d, double max_length) {
+  if (!(max_length > 0)) return {d};
   Drawing layer = d;
   layer.lines.clear();
   std::vector<Drawing> out;
-  if (!(max_length > 0)) return {d};
   double length = 0.0;
   for (const Polyline& l : d.lines) {
-    Drawing one = layer;
-    one.lines = {l};
-    const double len = total_length(one);
+    const double len = drawn_length(l);
     if (!layer.lines.empty() && length + len > max_length) {
       out.push_back(layer);
+      out.back().dots.clear();  // the dots go with the last layer
       layer.lines.clear();
       length = 0.0;
     }

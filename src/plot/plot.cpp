@@ -28,6 +28,7 @@ PlotStats in_mm(PlotStats s, double mm_per_unit) {
 }
 
 void PlotOptions::validate() const {
+  if (page) page->validate();
   if (!(width_mm >= 0.0) || !(width_mm <= limits::kMaxPhysicalMm)) {
     throw OptionError("width_mm", "must be a physical width in mm (0.." +
                                       std::to_string(static_cast<long>(limits::kMaxPhysicalMm)) +
@@ -60,7 +61,8 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
   o.validate();
   PlotResult r;
   if (o.page) {
-    r.drawing = place_on_page(drawing, *o.page);
+    r.placement = placement_on_page(drawing.width, drawing.height, *o.page);
+    r.drawing = place(drawing, *r.placement, o.page->width_mm, o.page->height_mm);
     r.mm_per_unit = 1.0;
   } else {
     r.drawing = drawing;
@@ -77,6 +79,10 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
     r.after = in_mm(plot_stats(r.drawing), r.mm_per_unit);
   } else {
     r.after = r.before;
+  }
+  if (o.pen_width_mm > 0.0 && o.pen_dots && !r.drawing.dots.empty()) {
+    r.drawing = dots_as_pen_strokes(r.drawing, o.pen_width_mm / r.mm_per_unit);
+    r.after = in_mm(plot_stats(r.drawing), r.mm_per_unit);
   }
   r.seconds = plot_seconds(r.after, o.speeds);
   return r;

@@ -195,7 +195,9 @@ PlotStats plot_stats(const Drawing& d) {
   return st;
 }
 
-Drawing optimize_strokes(const Drawing& d, const StrokeOptions& o) {
+namespace {
+
+Drawing optimize_drawn(const Drawing& d, const StrokeOptions& o) {
   Drawing out = d;
   if (o.order && !out.dots.empty()) {
     std::vector<Polyline> dots;
@@ -219,6 +221,35 @@ Drawing optimize_strokes(const Drawing& d, const StrokeOptions& o) {
     if (no_worse(out)) return out;
   }
   return dots_done;
+}
+
+bool is_tap(const Polyline& l) {
+  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
+                                          [&](const Point& p) { return p == l.points[0]; });
+}
+
+}  // namespace
+
+// Taps (pen dots drawn as strokes that never leave their point) join no trail: they keep their
+// own strokes and are ordered among themselves, after the other lines.
+Drawing optimize_strokes(const Drawing& d, const StrokeOptions& o) {
+  Drawing drawn = d;
+  drawn.lines.clear();
+  std::vector<Polyline> taps;
+  for (const Polyline& l : d.lines) (is_tap(l) ? taps : drawn.lines).push_back(l);
+  if (taps.empty()) return optimize_drawn(d, o);
+  Drawing out = optimize_drawn(drawn, o);
+  const std::size_t first_tap = out.lines.size();
+  out.lines.insert(out.lines.end(), taps.begin(), taps.end());
+  if (o.order) {
+    Drawing ordered = out;
+    ordered.lines.resize(first_tap);
+    std::vector<Polyline> sorted = order_strokes(std::move(taps));
+    ordered.lines.insert(ordered.lines.end(), sorted.begin(), sorted.end());
+    if (travel_of(ordered) <= travel_of(out)) out = std::move(ordered);
+  }
+  if (stroke_count(out) > stroke_count(d) || travel_of(out) > travel_of(d)) return d;
+  return out;
 }
 
 }  // namespace scribble

@@ -57,7 +57,7 @@ TEST(RenderOptions, ThePenAndThePageAreResolvedOnce) {
   o.stipple.count = 400;
   o.stipple.max_iterations = 4;
   o.calibration.passes = 0;
-  o.plot.page = parse_page("a5", true, 10.0);  // 210 x 148 mm, 190 x 128 inside the margins
+  o.plot.page = parse_page("a5", true);  // 210 x 148 mm, 190 x 128 inside the margins
   o.plot.pen_width_mm = 0.8;
   const RenderResult r = render(image, o);
   const double mm_per_px = 190.0 / 200.0;           // the width binds

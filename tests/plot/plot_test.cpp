@@ -102,17 +102,19 @@ TEST(PlotTest, DotsAreOrderedToo) {
 }
 
 TEST(PlotTest, PagesAndPlacement) {
-  const Page a4 = parse_page("A4", false, 10);
+  const Page a4 = parse_page("A4");
   EXPECT_DOUBLE_EQ(a4.width_mm, 210);
   EXPECT_DOUBLE_EQ(a4.height_mm, 297);
-  const Page land = parse_page("a4", true, 10);
+  const Page land = parse_page("a4", true);
   EXPECT_DOUBLE_EQ(land.width_mm, 297);
-  const Page custom = parse_page("100x50mm", false, 5);
+  const Page custom = parse_page("100x50mm");
   EXPECT_DOUBLE_EQ(custom.width_mm, 50);  // portrait unless --landscape
   EXPECT_DOUBLE_EQ(custom.height_mm, 100);
-  EXPECT_THROW(parse_page("a9", false, 10), Error);
-  EXPECT_THROW(parse_page("10xq", false, 1), Error);
-  EXPECT_THROW(parse_page("a4", false, 200), Error);
+  EXPECT_THROW(parse_page("a9"), Error);
+  EXPECT_THROW(parse_page("10xq"), Error);
+  Page tight = a4;
+  tight.margin_mm = parse_margins("110");
+  EXPECT_THROW(tight.validate(), OptionError);
   Drawing d;
   d.width = 512, d.height = 256;
   d.line_width = 2.0;
@@ -123,6 +125,172 @@ TEST(PlotTest, PagesAndPlacement) {
   EXPECT_NEAR(placed.line_width, 2.0 * s, 1e-12);
   EXPECT_NEAR(placed.lines[0].points[0].x, 10.0, 1e-9);
   EXPECT_NEAR(placed.lines[0].points[1].y, 148.5 + 128 * s, 1e-9);
+}
+
+// The pages a user names, in their own units; sides given with a unit on either number.
+TEST(PlotTest, PageNamesAndUnits) {
+  struct Case {
+    const char* name;
+    double w, h;
+    LengthUnit unit;
+  };
+  for (const Case& c :
+       {Case{"a0", 841, 1189, LengthUnit::kMm}, Case{"A6", 105, 148, LengthUnit::kMm},
+        Case{"a1", 594, 841, LengthUnit::kMm}, Case{"b5", 176, 250, LengthUnit::kMm},
+        Case{"ledger", 279.4, 431.8, LengthUnit::kIn},
+        Case{"11x17in", 279.4, 431.8, LengthUnit::kIn}, Case{"30x20cm", 200, 300, LengthUnit::kCm},
+        Case{"8.5inx11in", 215.9, 279.4, LengthUnit::kIn},
+        Case{"200x100", 100, 200, LengthUnit::kMm}}) {
+    SCOPED_TRACE(c.name);
+    const Page p = parse_page(c.name);
+    EXPECT_NEAR(p.width_mm, c.w, 1e-9);
+    EXPECT_NEAR(p.height_mm, c.h, 1e-9);
+    EXPECT_EQ(p.unit, c.unit);
+  }
+  for (const char* bad :
+       {"a7", "x", "10x", "x10", "10x10q", "-5x10mm", "0x10", "1e9x1e9", "10x10x10"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse_page(bad), OptionError);
+  }
+}
+
+TEST(PlotTest, LengthsCarryTheirUnit) {
+  EXPECT_DOUBLE_EQ(parse_length("0.3", "x").mm, 0.3);
+  EXPECT_DOUBLE_EQ(parse_length("0.3mm", "x").mm, 0.3);
+  EXPECT_DOUBLE_EQ(parse_length("1cm", "x").mm, 10.0);
+  EXPECT_DOUBLE_EQ(parse_length("0.5in", "x").mm, 12.7);
+  EXPECT_DOUBLE_EQ(parse_length("0.05 IN", "x").mm, 1.27);
+  EXPECT_DOUBLE_EQ(parse_length("72pt", "x").mm, 25.4);
+  EXPECT_DOUBLE_EQ(parse_length("96px", "x").mm, 25.4);
+  EXPECT_EQ(parse_length("2in", "x").unit, LengthUnit::kIn);
+  for (const char* bad : {"", "mm", "1 furlong", "-1mm", "nan", "inf", "1e400", "0x10", "1.2.3"}) {
+    SCOPED_TRACE(bad);
+    try {
+      parse_length(bad, "pen_width_mm");
+      ADD_FAILURE() << "accepted";
+    } catch (const OptionError& e) {
+      EXPECT_EQ(e.field(), "pen_width_mm");
+    }
+  }
+  EXPECT_EQ(format_length(0.3, LengthUnit::kMm), "0.3 mm");
+  EXPECT_EQ(format_length(25.4, LengthUnit::kIn), "1 in");
+  EXPECT_EQ(format_length(12345.6, LengthUnit::kMm, 4), "12346 mm");
+}
+
+TEST(PlotTest, MarginsAlignmentAndRotation) {
+  const Margins m2 = parse_margins("1cm 20");
+  EXPECT_DOUBLE_EQ(m2.top, 10);
+  EXPECT_DOUBLE_EQ(m2.right, 20);
+  EXPECT_DOUBLE_EQ(m2.bottom, 10);
+  EXPECT_DOUBLE_EQ(m2.left, 20);
+  const Margins m4 = parse_margins("1,2,3,4");
+  EXPECT_DOUBLE_EQ(m4.left, 4);
+  EXPECT_DOUBLE_EQ(m4.bottom, 3);
+  EXPECT_THROW(parse_margins("1 2 3 4 5"), OptionError);
+  EXPECT_THROW(parse_margins(""), OptionError);
+
+  // A 200 x 100 frame on a 100 x 100 page with margins 10 / 20 / 30 / 0 (room 80 x 60).
+  Page page = parse_page("100x100mm");
+  page.margin_mm = parse_margins("10 20 30 0");
+  Placement c = placement_on_page(200, 100, page);
+  EXPECT_DOUBLE_EQ(c.scale, 0.4);  // 80 / 200
+  EXPECT_DOUBLE_EQ(c.x, 0.0);
+  EXPECT_DOUBLE_EQ(c.y, 10.0 + 0.5 * (60 - 40));
+  parse_align("bottom-right", page);
+  c = placement_on_page(200, 100, page);
+  EXPECT_DOUBLE_EQ(c.y, 10.0 + 60 - 40);
+  parse_align("top", page);
+  c = placement_on_page(200, 100, page);
+  EXPECT_DOUBLE_EQ(c.y, 10.0);
+  EXPECT_EQ(page.align_x, Align::kCentre);
+  EXPECT_THROW(parse_align("upper-left", page), OptionError);
+
+  // Turned a quarter: the frame is 100 x 200 on the page; corners land where a clockwise
+  // turn puts them, and to_source undoes it.
+  for (int rotate : {90, 180, 270}) {
+    page = parse_page("100x100mm");
+    page.margin_mm = parse_margins("0");
+    page.rotate = rotate;
+    const Placement pl = placement_on_page(200, 100, page);
+    EXPECT_DOUBLE_EQ(pl.scale, 0.5);
+    const Point top_left = pl.to_frame({0, 0});
+    if (rotate == 90) {
+      EXPECT_NEAR(top_left.x, 25 + 50, 1e-9);  // top-left goes top-right
+    } else if (rotate == 270) {
+      EXPECT_NEAR(top_left.y, 100, 1e-9);  // ... or bottom-left
+    }
+    for (const Point p : {Point{0, 0}, Point{200, 0}, Point{37, 81}}) {
+      const Point q = pl.to_source(pl.to_frame(p));
+      EXPECT_NEAR(q.x, p.x, 1e-9);
+      EXPECT_NEAR(q.y, p.y, 1e-9);
+      const Point f = pl.to_frame(p);
+      EXPECT_GE(f.x, -1e-9);
+      EXPECT_LE(f.x, 100 + 1e-9);
+      EXPECT_GE(f.y, -1e-9);
+      EXPECT_LE(f.y, 100 + 1e-9);
+    }
+  }
+  page.rotate = 45;
+  EXPECT_THROW(page.validate(), OptionError);
+}
+
+// A dot as a pen draws it: a tap when it is no wider than the pen, else a spiral whose pen
+// path stays inside the dot and whose ink covers it.
+TEST(PlotTest, PenDotsStayInsideTheirDot) {
+  const Point c{50, 40};
+  const Polyline tap = pen_dot(c, 0.3, 0.3);
+  ASSERT_EQ(tap.points.size(), 2u);
+  EXPECT_TRUE(tap.points[0] == c && tap.points[1] == c);
+  for (double ratio : {1.5, 3.0, 7.3}) {
+    SCOPED_TRACE(ratio);
+    const double pen = 0.5, dia = ratio * pen;
+    const Polyline s = pen_dot(c, dia, pen);
+    ASSERT_GT(s.points.size(), 10u);
+    double reach = 0.0;
+    for (const Point& p : s.points) reach = std::max(reach, distance(p, c));
+    EXPECT_LE(reach, 0.5 * (dia - pen) + 1e-9);  // the ink's edge stays on the dot's rim
+    EXPECT_GT(reach, 0.5 * (dia - pen) - 1e-9);
+    // Every point of the disc is within half a pen of the path (1 % slack for the chords of
+    // its circles): no gaps.
+    Drawing one;
+    one.lines = {s};
+    for (int k = 0; k < 400; ++k) {
+      const double a = 0.37 * k, r = 0.5 * dia * std::sqrt((k % 97) / 97.0);
+      const Point q{c.x + r * std::cos(a), c.y + r * std::sin(a)};
+      double near = 1e9;
+      for (std::size_t i = 1; i < s.points.size(); ++i) {
+        const Point u = s.points[i - 1], v = s.points[i];
+        const double dx = v.x - u.x, dy = v.y - u.y, l2 = dx * dx + dy * dy;
+        const double t =
+            l2 > 0 ? std::clamp(((q.x - u.x) * dx + (q.y - u.y) * dy) / l2, 0.0, 1.0) : 0.0;
+        near = std::min(near, distance(q, Point{u.x + t * dx, u.y + t * dy}));
+      }
+      EXPECT_LE(near, 0.51 * pen) << "gap at r = " << r;
+    }
+  }
+}
+
+// With a pen, the plot stage draws dots as pen strokes: same count of pen lifts, taps kept
+// whole by the optimiser, and the stats of the written strokes.
+TEST(PlotTest, WithAPenDotsBecomePenStrokes) {
+  Drawing d;
+  d.width = 100, d.height = 100;
+  d.dot_diameter = 1.0;
+  for (int k = 0; k < 50; ++k) d.dots.push_back({5.0 + (k * 37) % 90, 5.0 + (k * 53) % 90});
+  PlotOptions po;
+  po.page = parse_page("a6");
+  po.pen_width_mm = 0.4;
+  const PlotResult r = plot(d, po);
+  EXPECT_TRUE(r.drawing.dots.empty());
+  ASSERT_EQ(r.drawing.lines.size(), 50u);
+  EXPECT_DOUBLE_EQ(r.drawing.line_width, 0.4);
+  EXPECT_EQ(r.after.strokes, 50u);
+  for (const Polyline& l : r.drawing.lines) EXPECT_TRUE(l.points.front() == l.points.back());
+  const Drawing again = optimize_strokes(r.drawing);
+  EXPECT_EQ(again.lines.size(), 50u);
+  EXPECT_LE(plot_stats(again).travel_length, r.after.travel_length + 1e-9);
+  po.pen_dots = false;
+  EXPECT_EQ(plot(d, po).drawing.dots.size(), 50u);
 }
 
 TEST(PlotTest, LayersSplitByDrawnLength) {
@@ -151,7 +319,7 @@ namespace {
 TEST(PlotTest, OptimizingNeverAddsTravelOrLifts) {
   for (unsigned seed : {11u, 12u, 13u, 14u, 15u}) {
     const Drawing once = optimize_strokes(random_network(seed, 400));
-    const Drawing placed = place_on_page(once, parse_page("a4", false, 10));
+    const Drawing placed = place_on_page(once, parse_page("a4"));
     const PlotStats given = plot_stats(placed);
     const PlotStats again = plot_stats(optimize_strokes(placed));
     EXPECT_LE(again.strokes, given.strokes);
@@ -165,7 +333,8 @@ TEST(PlotTest, OptimizingNeverAddsTravelOrLifts) {
 TEST(PlotTest, PlotReportsTheDrawingItReturns) {
   const Drawing d = random_network(21, 300);
   PlotOptions po;
-  po.page = parse_page("a5", true, 8);
+  po.page = parse_page("a5", true);
+  po.page->margin_mm = parse_margins("8");
   const PlotResult r = plot(d, po);
   EXPECT_DOUBLE_EQ(r.mm_per_unit, 1.0);
   EXPECT_DOUBLE_EQ(r.width_mm, 210.0);
