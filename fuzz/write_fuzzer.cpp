@@ -43,8 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   scribble::WriteOptions o;
   const std::uint8_t which = in.byte();
   if (which & 1) o.width_mm = in.number();
-  if (which & 2) o.gcode_feed = in.number();
-  if (which & 4) o.gcode_travel_feed = in.number();
+  if (which & 2) o.gcode.feed = in.number();
+  if (which & 4) o.gcode.travel_feed = in.number();
   if (which & 8) o.layer_split_length = in.number();
   if (which & 16) {
     for (double& b : o.bbox) b = in.number();

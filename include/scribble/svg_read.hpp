@@ -1,6 +1,7 @@
 // Reading drawings back: the SVGs scribble writes (for evaluate, stats and the round-trip tests).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -26,12 +27,17 @@ Drawing read_svg_drawing(const std::string& path);
 Drawing parse_svg_drawing(std::string_view text, const std::string& name);
 
 // The drawing and its physical scale: millimetres per user unit when the root's width has a
-// physical unit (mm cm in pt pc), else 0.
+// unit (mm cm in pt pc px, px = 1/96 in), else 0. Page plots record where the source image lies
+// on the page (the root's data-scribble-placement="W H scale x y rotate").
 struct SvgFile {
   Drawing drawing;
   double mm_per_unit = 0.0;
+  std::optional<Placement> placement;
 };
 SvgFile read_svg_file(const std::string& path);
 SvgFile parse_svg_file(std::string_view text, const std::string& name);
+
+// The file's drawing in its source frame: taken off the page when it records a placement.
+Drawing source_drawing(const SvgFile& file);
 
 }  // namespace scribble

@@ -1,11 +1,14 @@
 // Writers: a Drawing to SVG, EPS, PDF or PNG. Every file is written atomically.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "scribble/drawing.hpp"
+#include "scribble/gcode.hpp"
+#include "scribble/units.hpp"
 
 namespace scribble {
 
@@ -30,17 +33,24 @@ struct WriteOptions {
   // the drawing's y axis kept as-is (the paper's appendix program). Empty when x1 <= x0.
   double bbox[4] = {0, 0, 0, 0};
   // SVG, HPGL, G-code: strokes are split into layers of at most this drawn length (drawing
-  // units) — one Inkscape layer / pen change each. <= 0: one layer.
+  // units) — one numbered layer / pen change each. <= 0: one layer.
   double layer_split_length = 0.0;
-  // G-code: commands for pen up and pen down, feed rates in mm/min. Coordinates in mm, origin
-  // bottom-left, y up. HPGL: 40 plotter units per mm, y up, SP<layer> per layer.
-  std::string gcode_pen_up = "G0 Z2";
-  std::string gcode_pen_down = "G1 Z0 F600";
-  double gcode_feed = 1500.0;
-  double gcode_travel_feed = 3000.0;
+  // SVG: layers are labelled "<number> <pen_name>" (vpype and the AxiDraw extension select
+  // layers by their number); dots, when there are any, are the last layer, "<number> dots".
+  std::string pen_name = "black";
+  // SVG: the unit of the root's width and height (px = 1/96 in, for clients that read "mm" as
+  // pixels).
+  LengthUnit svg_unit = LengthUnit::kMm;
+  // SVG: recorded on the root (data-scribble-placement), so a drawing placed on a page can be
+  // measured against its source image again (read_svg_file, evaluate).
+  std::optional<Placement> placement;
+  // G-code: dialect, pen commands, feeds, origin. HPGL: 40 plotter units per mm, y up,
+  // SP<layer> per layer.
+  GcodeOptions gcode;
 
-  // Throws Error naming the field's flag unless every value is finite and in range: sizes up
-  // to limits::kMaxPhysicalMm, feeds in (0, limits::kMaxFeed], pen commands one printable line.
+  // Throws OptionError naming the field unless every value is finite and in range: sizes up
+  // to limits::kMaxPhysicalMm, the G-code as GcodeOptions::validate, a pen name of printable
+  // text without quotes or markup.
   void validate() const;
 };
 

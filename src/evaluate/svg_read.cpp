@@ -345,12 +345,13 @@ class SvgReader {
     }
     out_.width = w;
     out_.height = h;
-    // A physical width ("180mm", "7in") gives the scale; px or no unit means none.
+    // A width with a unit ("180mm", "7in", "680px": CSS pixels of 1/96 in) gives the scale; no
+    // unit means none.
     if (const Attribute* aw = attribute("width")) {
       const std::string_view v = trim(aw->value);
       const bool physical =
           v.size() > 2 && (v.ends_with("mm") || v.ends_with("cm") || v.ends_with("in") ||
-                           v.ends_with("pt") || v.ends_with("pc"));
+                           v.ends_with("pt") || v.ends_with("pc") || v.ends_with("px"));
       if (physical) {
         const double px =
             with_value(*aw, [](std::string_view t) { return detail::parse_length(t); });
@@ -359,6 +360,27 @@ class SvgReader {
     }
     base_.e = -x0;
     base_.f = -y0;
+    if (const Attribute* a = attribute("data-scribble-placement")) placement(*a);
+  }
+
+  // Where the drawing's source frame lies on the page (written by scribble for page plots).
+  void placement(const Attribute& a) {
+    const std::vector<double> v =
+        with_value(a, [](std::string_view s) { return detail::parse_number_list(s, 6); });
+    if (v.size() != 6) fail(a.at, "data-scribble-placement needs 6 numbers");
+    Placement p;
+    p.source_width = v[0];
+    p.source_height = v[1];
+    p.scale = v[2];
+    p.x = v[3];
+    p.y = v[4];
+    p.rotate = static_cast<int>(v[5]);
+    const bool sides = v[0] > 0 && v[1] > 0 && v[0] <= 1e9 && v[1] <= 1e9;
+    const bool scale = v[2] > 0 && v[2] <= 1e9 && v[2] * std::max(v[0], v[1]) >= 1e-9;
+    const bool offset = std::abs(v[3]) <= 1e9 && std::abs(v[4]) <= 1e9;
+    const bool turn = v[5] == 0 || v[5] == 90 || v[5] == 180 || v[5] == 270;
+    if (!sides || !scale || !offset || !turn) fail(a.at, "data-scribble-placement is out of range");
+    placement_ = p;
   }
 
   void check_drawable(const State& state, std::size_t at) const {
@@ -495,6 +517,9 @@ class SvgReader {
   std::optional<double> line_width_, dot_diameter_;
   Drawing out_;
   double mm_per_unit_ = 0.0;
+
+ public:
+  std::optional<Placement> placement_;
 };
 
 }  // namespace
@@ -505,11 +530,16 @@ SvgFile parse_svg_file(std::string_view text, const std::string& name) {
   SvgFile file;
   file.drawing = reader.read();
   file.mm_per_unit = reader.mm_per_unit();
+  file.placement = reader.placement_;
   return file;
 }
 
 Drawing parse_svg_drawing(std::string_view text, const std::string& name) {
   return parse_svg_file(text, name).drawing;
+}
+
+Drawing source_drawing(const SvgFile& file) {
+  return file.placement ? unplace(file.drawing, *file.placement) : file.drawing;
 }
 
 Drawing read_svg_drawing(const std::string& path) { return read_svg_file(path).drawing; }

@@ -41,7 +41,13 @@ void append_path_data(std::string& s, const std::vector<Polyline>& lines, int de
     if (line.points.empty()) continue;
     s += 'M';
     append_point(s, line.points[0], dec);
-    if (line.points.size() == 1) s += "h0";
+    // A tap (a pen dot): one point, or a stroke that never leaves its first point.
+    const bool tap = std::all_of(line.points.begin(), line.points.end(),
+                                 [&](const Point& p) { return p == line.points[0]; });
+    if (tap) {
+      s += "h0";
+      continue;
+    }
     for (std::size_t i = 1; i < line.points.size(); ++i) {
       s += i == 1 ? 'L' : ' ';
       append_point(s, line.points[i], dec);
@@ -56,32 +62,47 @@ std::string svg(const Drawing& d, const WriteOptions& o) {
   const int dec = decimals_for(d);
   std::string s;
   s.reserve(256 + 16 * (segment_count(d) + d.lines.size() + 3 * d.dots.size()));
+  const LengthUnitInfo& unit = unit_info(o.svg_unit);
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
        "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"";
-  append_number(s, wmm, 3);
-  s += "mm\" height=\"";
-  append_number(s, hmm, 3);
-  s += "mm\" viewBox=\"0 0 ";
+  append_number(s, wmm / unit.mm, 3);
+  s += std::string(unit.name) + "\" height=\"";
+  append_number(s, hmm / unit.mm, 3);
+  s += std::string(unit.name) + "\" viewBox=\"0 0 ";
   append_number(s, d.width, 6);
   s += ' ';
   append_number(s, d.height, 6);
-  s += "\">\n";
-  // One Inkscape layer (one pen) per group, all its strokes in one <path>.
-  const std::vector<Drawing> layers = split_layers(d, o.layer_split_length);
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    if (layers[k].lines.empty()) continue;
-    s += "<g inkscape:groupmode=\"layer\" id=\"layer" + std::to_string(k + 1) +
-         "\" inkscape:label=\"" + std::to_string(k + 1) + "\">\n";
-    s += "<path fill=\"none\" stroke=\"black\" stroke-width=\"";
+  s += '"';
+  if (o.placement) {
+    const Placement& p = *o.placement;
+    s += " data-scribble-placement=\"";
+    for (double v : {p.source_width, p.source_height, p.scale, p.x, p.y}) {
+      append_number(s, v, 8);
+      s += ' ';
+    }
+    s += std::to_string(p.rotate) + '"';
+  }
+  s += ">\n";
+  // One numbered Inkscape layer (one pen) per group, all its strokes in one <path>.
+  int number = 0;
+  auto open_layer = [&](const std::string& name) {
+    ++number;
+    s += "<g inkscape:groupmode=\"layer\" id=\"layer" + std::to_string(number) +
+         "\" inkscape:label=\"" + std::to_string(number) + " " + name + "\"";
+  };
+  for (const Drawing& layer : split_layers(d, o.layer_split_length)) {
+    if (layer.lines.empty()) continue;
+    open_layer(o.pen_name);
+    s += ">\n<path fill=\"none\" stroke=\"black\" stroke-width=\"";
     append_number(s, d.line_width, 6);
     s += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
-    append_path_data(s, layers[k].lines, dec);
+    append_path_data(s, layer.lines, dec);
     s += "\"/>\n</g>\n";
   }
   if (!d.dots.empty()) {
-    s += "<g inkscape:groupmode=\"layer\" id=\"dots\" inkscape:label=\"dots\" fill=\"black\" "
-         "stroke=\"none\">\n";
+    open_layer("dots");
+    s += " fill=\"black\" stroke=\"none\">\n";
     for (const Point& p : d.dots) {
       s += "<circle cx=\"";
       append_number(s, p.x, dec);
@@ -129,38 +150,9 @@ std::string hpgl(const Drawing& d, const WriteOptions& o) {
   return s;
 }
 
-// G-code in mm, origin bottom-left, y up; pen commands and feeds from the options.
 std::string gcode(const Drawing& d, const WriteOptions& o) {
-  const double mm = width_mm_of(d, o) / d.width;
-  std::string s = "; scribble G-code, mm\nG21\nG90\n" + o.gcode_pen_up + "\n";
-  auto xy = [&](const Point& p) {
-    std::string t = " X";
-    append_number(t, p.x * mm, 3);
-    t += " Y";
-    append_number(t, (d.height - p.y) * mm, 3);
-    return t;
-  };
-  std::string feed = " F", travel = " F";
-  append_number(feed, o.gcode_feed, 0);
-  append_number(travel, o.gcode_travel_feed, 0);
-  const std::vector<Drawing> layers = split_layers(d, o.layer_split_length);
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    if (k > 0) s += "; layer " + std::to_string(k + 1) + ": change pen\nM0\n";
-    for (const Polyline& l : layers[k].lines) {
-      if (l.points.empty()) continue;
-      s += "G0" + xy(l.points[0]) + travel + "\n" + o.gcode_pen_down + "\n";
-      const std::size_t n = l.points.size();
-      for (std::size_t i = 1; i < n + (l.closed ? 1 : 0); ++i) {
-        s += "G1" + xy(l.points[i % n]) + (i == 1 ? feed : std::string()) + "\n";
-      }
-      s += o.gcode_pen_up + "\n";
-    }
-  }
-  for (const Point& p : d.dots) {
-    s += "G0" + xy(p) + travel + "\n" + o.gcode_pen_down + "\n" + o.gcode_pen_up + "\n";
-  }
-  s += "G0 X0 Y0" + travel + "\n";
-  return s;
+  return detail::encode_gcode(d, width_mm_of(d, o) / d.width, split_layers(d, o.layer_split_length),
+                              o.gcode);
 }
 
 std::string eps(const Drawing& d, const WriteOptions& o) {
@@ -285,11 +277,11 @@ void check_drawing(const Drawing& d, const std::string& path) {
   }
 }
 
-// One printable line: a pen command must not smuggle more commands into the file.
-bool one_printable_line(const std::string& s) {
+// Printable, and nothing that XML would read as markup.
+bool plain_name(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     const auto u = static_cast<unsigned char>(c);
-    return u >= 0x20 && u != 0x7f;
+    return u >= 0x20 && u != 0x7f && c != '<' && c != '>' && c != '&' && c != '"';
   });
 }
 
@@ -312,20 +304,10 @@ void WriteOptions::validate() const {
       throw OptionError("bbox", "coordinates must be finite and within +-1e9");
     }
   }
-  const std::string feed_range =
-      "must be in (0, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
-  if (!(gcode_feed > 0.0) || !(gcode_feed <= limits::kMaxFeed)) {
-    throw OptionError("gcode_feed", feed_range);
+  if (!plain_name(pen_name) || pen_name.size() > 64) {
+    throw OptionError("pen_name", "must be at most 64 printable characters without < > & \"");
   }
-  if (!(gcode_travel_feed > 0.0) || !(gcode_travel_feed <= limits::kMaxFeed)) {
-    throw OptionError("gcode_travel_feed", feed_range);
-  }
-  if (!one_printable_line(gcode_pen_up)) {
-    throw OptionError("gcode_pen_up", "must be one line of printable text");
-  }
-  if (!one_printable_line(gcode_pen_down)) {
-    throw OptionError("gcode_pen_down", "must be one line of printable text");
-  }
+  gcode.validate();
 }
 
 Format format_for_extension(const std::string& extension, const std::string& what) {

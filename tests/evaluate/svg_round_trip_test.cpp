@@ -79,7 +79,8 @@ TEST(SvgRoundTrip, DotsComeBack) {
 // On a page and split into layers (one <g> per pen): the strokes come back in order.
 TEST(SvgRoundTrip, PlacedAndLayeredDrawingsComeBack) {
   PlotOptions po;
-  po.page = parse_page("a4", true, 12);
+  po.page = parse_page("a4", true);
+  po.page->margin_mm = parse_margins("12");
   const PlotResult r = plot(random_drawing(4), po);
   WriteOptions o;
   o.width_mm = r.width_mm;

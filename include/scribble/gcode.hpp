@@ -1,0 +1,51 @@
+// G-code for pen plotters: the machine dialects in one table, and the settings behind them.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "scribble/geometry.hpp"
+#include "scribble/plot.hpp"
+
+namespace scribble {
+
+// The page corner at the machine's (0, 0); X runs along the page's width and Y along its
+// height, both >= 0 on the page.
+enum class Corner { kBottomLeft, kTopLeft, kBottomRight, kTopRight };
+
+struct GcodeOptions {
+  std::string pen_up = "G0 Z2";
+  std::string pen_down = "G1 Z0 F600";
+  double dwell_s = 0.0;         // > 0: G4 after every pen move, so the pen settles
+  bool dwell_in_ms = false;     // G4 P in milliseconds (Marlin) rather than seconds (GRBL)
+  bool feed_on_travel = false;  // G0 carries F (Marlin honours it; GRBL ignores it)
+  double feed = 1500.0;         // drawing, mm/min
+  double travel_feed = 3000.0;  // pen up, mm/min (GRBL: its own rapid rate; the estimate's)
+  Corner origin = Corner::kBottomLeft;
+  bool mirror_x = false;  // the drawing flipped left-right on the page (a reversed X axis)
+  bool mirror_y = false;  // flipped top-bottom
+  // Machine X, Y (mm) where the pen waits at a pen change (M0) and at the end; unset: (0, 0).
+  std::optional<Point> park;
+
+  // Throws OptionError("gcode.<member>") unless feeds are in (0, limits::kMaxFeed], the dwell in
+  // [0, 60] s, the park position finite, and each pen command one line of printable text.
+  void validate() const;
+};
+
+struct GcodeDialect {
+  std::string_view name;
+  std::string_view description;
+  GcodeOptions options;
+};
+// grbl-z (the default), grbl-servo, marlin, marlin-servo.
+std::span<const GcodeDialect> gcode_dialects();
+// The named dialect's options (case-insensitive); throws OptionError("gcode.dialect", ...).
+GcodeOptions gcode_dialect(std::string_view name);
+
+// The plot-time estimate's speeds for this G-code: its feeds, and a pen lift that waits for
+// both dwells on top of `lift`'s own time.
+PlotSpeeds gcode_speeds(const GcodeOptions& gcode, const PlotSpeeds& lift);
+
+}  // namespace scribble

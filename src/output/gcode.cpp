@@ -1,0 +1,194 @@
+// G-code: the dialect table and the writer. Coordinates in mm on the page, origin and axes as
+// GcodeOptions says; every stroke is pen down, G1 moves, pen up.
+#include "scribble/gcode.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+
+#include "output/encode.hpp"
+#include "output/number_format.hpp"
+#include "scribble/error.hpp"
+#include "scribble/limits.hpp"
+
+namespace scribble {
+namespace {
+
+using detail::append_number;
+
+GcodeOptions grbl_servo() {
+  GcodeOptions g;
+  g.pen_up = "M5";
+  g.pen_down = "M3 S1000";
+  g.dwell_s = 0.15;
+  return g;
+}
+
+GcodeOptions marlin_z() {
+  GcodeOptions g;
+  g.pen_up = "G0 Z2 F1200";
+  g.pen_down = "G1 Z0 F600";
+  g.dwell_in_ms = true;
+  g.feed_on_travel = true;
+  return g;
+}
+
+GcodeOptions marlin_servo() {
+  GcodeOptions g = marlin_z();
+  // M400 first: Marlin runs M280 at once, not after the queued moves.
+  g.pen_up = "M400 M280 P0 S90";
+  g.pen_down = "M400 M280 P0 S30";
+  g.dwell_s = 0.15;
+  return g;
+}
+
+std::string lower(std::string_view text) {
+  std::string s(text);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// One printable line: a pen command must not smuggle more commands into the file.
+bool one_printable_line(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u != 0x7f;
+  });
+}
+
+const char* corner_name(Corner c) {
+  switch (c) {
+    case Corner::kTopLeft:
+      return "top-left";
+    case Corner::kBottomRight:
+      return "bottom-right";
+    case Corner::kTopRight:
+      return "top-right";
+    case Corner::kBottomLeft:
+      break;
+  }
+  return "bottom-left";
+}
+
+}  // namespace
+
+std::span<const GcodeDialect> gcode_dialects() {
+  static const std::array<GcodeDialect, 4> kDialects{{
+      {"grbl-z", "GRBL, pen on the Z axis (G0 without F: GRBL rapids at its own rate)",
+       GcodeOptions{}},
+      {"grbl-servo", "GRBL with a servo pen on the spindle output (M3 S down, M5 up, dwell)",
+       grbl_servo()},
+      {"marlin", "Marlin, pen on the Z axis (G0 with F, G4 P in ms)", marlin_z()},
+      {"marlin-servo", "Marlin with a servo pen (M400, M280 P0 S angle, dwell)", marlin_servo()},
+  }};
+  return kDialects;
+}
+
+GcodeOptions gcode_dialect(std::string_view name) {
+  const std::string s = lower(name);
+  std::string names;
+  for (const GcodeDialect& d : gcode_dialects()) {
+    if (s == d.name) return d.options;
+    names += (names.empty() ? "" : ", ") + std::string(d.name);
+  }
+  throw OptionError("gcode.dialect",
+                    "unknown G-code dialect '" + std::string(name) + "' (known: " + names + ")");
+}
+
+void GcodeOptions::validate() const {
+  const std::string feed_range =
+      "must be in (0, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
+  if (!(feed > 0.0) || !(feed <= limits::kMaxFeed)) throw OptionError("gcode.feed", feed_range);
+  if (!(travel_feed > 0.0) || !(travel_feed <= limits::kMaxFeed)) {
+    throw OptionError("gcode.travel_feed", feed_range);
+  }
+  if (!(dwell_s >= 0.0) || !(dwell_s <= 60.0)) {
+    throw OptionError("gcode.dwell_s", "must be a time in seconds, 0..60");
+  }
+  if (!one_printable_line(pen_up)) {
+    throw OptionError("gcode.pen_up", "must be one line of printable text");
+  }
+  if (!one_printable_line(pen_down)) {
+    throw OptionError("gcode.pen_down", "must be one line of printable text");
+  }
+  if (park && !(std::abs(park->x) <= limits::kMaxPhysicalMm &&
+                std::abs(park->y) <= limits::kMaxPhysicalMm)) {
+    throw OptionError("gcode.park", "must be a finite machine position in mm");
+  }
+}
+
+PlotSpeeds gcode_speeds(const GcodeOptions& g, const PlotSpeeds& lift) {
+  PlotSpeeds s;
+  s.draw_mm_per_s = g.feed / 60.0;
+  s.travel_mm_per_s = g.travel_feed / 60.0;
+  s.seconds_per_lift = lift.seconds_per_lift + 2.0 * g.dwell_s;
+  return s;
+}
+
+namespace detail {
+
+std::string encode_gcode(const Drawing& d, double mm_per_unit, const std::vector<Drawing>& layers,
+                         const GcodeOptions& g) {
+  const double page_w = d.width * mm_per_unit, page_h = d.height * mm_per_unit;
+  const bool right = g.origin == Corner::kBottomRight || g.origin == Corner::kTopRight;
+  const bool bottom = g.origin == Corner::kBottomLeft || g.origin == Corner::kBottomRight;
+  auto xy = [&](const Point& p) {
+    double x = p.x * mm_per_unit, y = p.y * mm_per_unit;  // page mm, y down
+    if (g.mirror_x) x = page_w - x;
+    if (g.mirror_y) y = page_h - y;
+    std::string t = " X";
+    append_number(t, right ? page_w - x : x, 3);
+    t += " Y";
+    append_number(t, bottom ? page_h - y : y, 3);
+    return t;
+  };
+  std::string travel_f;
+  if (g.feed_on_travel) {
+    travel_f = " F";
+    append_number(travel_f, g.travel_feed, 0);
+  }
+  std::string feed = " F";
+  append_number(feed, g.feed, 0);
+  std::string dwell;
+  if (g.dwell_s > 0) {
+    dwell = "G4 P";
+    append_number(dwell, g.dwell_in_ms ? std::round(g.dwell_s * 1000.0) : g.dwell_s, 3);
+    dwell += '\n';
+  }
+  const std::string up = g.pen_up + "\n" + dwell, down = g.pen_down + "\n" + dwell;
+  std::string park = "G0 X0 Y0" + travel_f + "\n";
+  if (g.park) {
+    park = "G0 X";
+    append_number(park, g.park->x, 3);
+    park += " Y";
+    append_number(park, g.park->y, 3);
+    park += travel_f + "\n";
+  }
+  std::string s = "; scribble G-code, mm, origin " + std::string(corner_name(g.origin)) + " of a ";
+  append_number(s, page_w, 1);
+  s += " x ";
+  append_number(s, page_h, 1);
+  s += " mm page\nG21\nG90\n" + up;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    if (k > 0) s += "; layer " + std::to_string(k + 1) + ": change pen\n" + park + "M0\n";
+    for (const Polyline& l : layers[k].lines) {
+      if (l.points.empty()) continue;
+      s += "G0" + xy(l.points[0]) + travel_f + "\n" + down;
+      const std::size_t n = l.points.size();
+      bool first = true;
+      for (std::size_t i = 1; i < n + (l.closed ? 1 : 0); ++i) {
+        if (l.points[i % n] == l.points[i - 1]) continue;  // a tap stays put
+        s += "G1" + xy(l.points[i % n]) + (first ? feed : std::string()) + "\n";
+        first = false;
+      }
+      s += up;
+    }
+  }
+  for (const Point& p : d.dots) s += "G0" + xy(p) + travel_f + "\n" + down + up;
+  s += park;
+  return s;
+}
+
+}  // namespace detail
+}  // namespace scribble
