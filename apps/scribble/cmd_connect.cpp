@@ -63,12 +63,13 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
                           : args->output == "-" ? Format::kEps
                                                 : format_for_path(args->output);
     const bool appendix = !args->bbox.empty();
-    if (appendix && (!args->plot.page.empty() || args->plot.pen_width_mm > 0)) {
+    if (appendix && (!args->plot.page.empty() || !args->plot.pen_width.empty())) {
       throw Error("--bbox",
                   "draws in point-file units: it cannot be combined with --page or "
                   "--pen-width");
     }
     WriteOptions wo = validated_write_options(args->plot);  // before any work
+    for (const std::string& w : plot_warnings(args->plot, format)) summary(global, w);
     if (appendix) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
     wo.validate();
     PointSet set = read_points_file(args->input);
@@ -102,7 +103,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     }
     Drawing d = connect(inside, w, h, co);
     // With a pen, the plot stage writes its width; otherwise the width is chosen here.
-    if (!(args->plot.pen_width_mm > 0)) {
+    if (args->plot.pen_width.empty()) {
       if (args->line_width >= 0.0) {
         (d.lines.empty() ? d.dot_diameter : d.line_width) = args->line_width;
       } else if (set.image_ink > 0.0 && args->bbox.empty()) {
@@ -124,9 +125,9 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
       if (format != Format::kEps) throw Error("--bbox", "with an offset origin needs EPS output");
       d.width = x0 + w, d.height = y0 + h;
     }
-    const std::string plot_line =
-        appendix ? std::string()
-                 : write_plot(plot(d, plot_options(args->plot)), args->plot, args->output, format);
+    const std::string plot_line = appendix ? std::string()
+                                           : write_plot(plot(d, plot_options(args->plot, format)),
+                                                        args->plot, args->output, format);
     if (appendix) write_drawing(d, args->output, format, wo);
     char line[384];
     std::snprintf(line, sizeof line, "%s: %zu points (%zu outside the frame), %zu segments",

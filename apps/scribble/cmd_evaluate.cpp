@@ -169,7 +169,7 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
     const bool estimated_n = args->eval.sigmas.empty() && args->eval.point_count == 0;
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, 0.0);
-    const Drawing drawing = read_svg_drawing(args->rendering);
+    const Drawing drawing = source_drawing(read_svg_file(args->rendering));
     const ToneReport report = evaluate(drawing, darkness(image), args->eval);
     if (args->json) {
       print_json(report, args->input, args->rendering);

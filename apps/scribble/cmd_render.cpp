@@ -8,6 +8,7 @@
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
 #include "scribble/plot.hpp"
+#include "scribble/units.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
@@ -57,7 +58,8 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
-  cmd->add_option("-o,--output", args->output, "Output file (.svg .eps .pdf .png) or - (SVG)")
+  cmd->add_option("-o,--output", args->output,
+                  "Output file (.svg .eps .pdf .png .hpgl .gcode) or - (SVG)")
       ->required();
   cmd->add_option("--format", args->format,
                   "Output format instead of the extension's: svg, eps, pdf, png, hpgl, gcode "
@@ -110,9 +112,13 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
                           : args->output == "-" ? Format::kSvg
                                                 : format_for_path(args->output);  // fail early
-    ro.plot = plot_options(args->plot);
+    ro.plot = plot_options(args->plot, format);
     ro.validate();
     validated_write_options(args->plot);
+    for (const std::string& w : plot_warnings(args->plot, format)) summary(global, w);
+    if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
+      summary(global, "warning: --points is not used: --pen-width solves the point count");
+    }
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);
@@ -121,11 +127,12 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     const bool dots = r.drawing.lines.empty();
     const double mm = plot_mm_per_unit(image.width, image.height, ro.plot);
     std::snprintf(line, sizeof line,
-                  "%s: %d points, %s, %s %.3f mm (%.3f px, nominal %.3f px), length %.0f px, "
+                  "%s: %d points, %s, %s %s (%.3f px, nominal %.3f px), length %.0f px, "
                   "%zu segments, ink ratio %.3f (nominal %.3f), %.1f s -> %s",
                   std::string(style_name(ro.connect.style)).c_str(), r.count,
                   r.preprocessed ? "pre-processed" : "not pre-processed",
-                  dots ? "dot diameter" : "line width", r.ink.width * mm, r.ink.width,
+                  dots ? "dot diameter" : "line width",
+                  format_length(r.ink.width * mm, report_unit(args->plot)).c_str(), r.ink.width,
                   r.ink.nominal_width, r.ink.length, r.ink.segments, r.ink.measured_ratio,
                   r.ink.nominal_ratio, seconds_since(start), args->output.c_str());
     summary(global, line);

@@ -6,7 +6,7 @@
 namespace scribble::cli {
 
 std::span<const OptionFlag> option_flags() {
-  static constexpr std::array<OptionFlag, 33> kFlags{{
+  static constexpr std::array<OptionFlag, 42> kFlags{{
       {"style", "--style", "render"},
       {"method", "--method", "stipple"},
       {"count", "--points", "stipple"},
@@ -27,10 +27,19 @@ std::span<const OptionFlag> option_flags() {
       {"travel_mm_per_s", "--travel-speed", "render"},
       {"seconds_per_lift", "--pen-lift", "render"},
       {"layer_split_length", "--layer-split-length", "render"},
-      {"gcode_feed", "--gcode-feed", "render"},
-      {"gcode_travel_feed", "--gcode-travel-feed", "render"},
-      {"gcode_pen_up", "--gcode-pen-up", "render"},
-      {"gcode_pen_down", "--gcode-pen-down", "render"},
+      {"align", "--align", "render"},
+      {"rotate", "--rotate", "render"},
+      {"svg_unit", "--svg-unit", "render"},
+      {"dpi", "--dpi", "render"},
+      {"gcode.dialect", "--gcode-dialect", "render"},
+      {"gcode.feed", "--gcode-feed", "render"},
+      {"gcode.travel_feed", "--gcode-travel-feed", "render"},
+      {"gcode.pen_up", "--gcode-pen-up", "render"},
+      {"gcode.pen_down", "--gcode-pen-down", "render"},
+      {"gcode.dwell_s", "--gcode-dwell", "render"},
+      {"gcode.origin", "--gcode-origin", "render"},
+      {"gcode.mirror", "--gcode-mirror", "render"},
+      {"gcode.park", "--gcode-park", "render"},
       {"bbox", "--bbox", "connect"},
       {"sigmas", "--sigma", "evaluate"},
       {"point_count", "--points", "evaluate"},

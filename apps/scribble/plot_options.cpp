@@ -2,91 +2,254 @@
 
 #include <cstdio>
 
+#include "scribble/error.hpp"
+#include "scribble/gcode.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble::cli {
+namespace {
+
+bool given(const PlotArgs& a, const char* flag) { return a.cmd && a.cmd->count(flag) > 0; }
+
+std::string lengths_help(const char* what) {
+  return std::string(what) + " (a length: 0.3, 0.3mm, 1cm, 2m, 0.5in, 12pt, 96px; bare = mm)";
+}
+
+std::string dialect_help() {
+  std::string s = "G-code dialect:";
+  for (const GcodeDialect& d : gcode_dialects()) s += " " + std::string(d.name);
+  return s + " (default grbl-z); the --gcode-* flags override its settings";
+}
+
+// "X,Y" in mm (each may carry a unit, and a sign: machine coordinates can be negative).
+Point parse_park(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    throw OptionError("gcode.park", "expected X,Y (mm), got '" + text + "'");
+  }
+  auto coordinate = [&](std::string s) {
+    const bool negative = !s.empty() && s[0] == '-';
+    if (negative) s.erase(0, 1);
+    const double mm = parse_length(s, "gcode.park").mm;
+    return negative ? -mm : mm;
+  };
+  return {coordinate(text.substr(0, comma)), coordinate(text.substr(comma + 1))};
+}
+
+Corner parse_corner(const std::string& text) {
+  if (text == "bottom-left") return Corner::kBottomLeft;
+  if (text == "top-left") return Corner::kTopLeft;
+  if (text == "bottom-right") return Corner::kBottomRight;
+  if (text == "top-right") return Corner::kTopRight;
+  throw OptionError(
+      "gcode.origin",
+      "expected bottom-left, top-left, bottom-right or top-right, got '" + text + "'");
+}
+
+LengthUnit parse_unit(const std::string& text) {
+  for (const LengthUnitInfo& u : length_units()) {
+    if (text == u.name) return u.unit;
+  }
+  throw OptionError("svg_unit", "expected mm, cm, m, in, pt or px, got '" + text + "'");
+}
+
+GcodeOptions gcode_options(const PlotArgs& a) {
+  GcodeOptions g = gcode_dialect(a.gcode_dialect);
+  if (given(a, "--gcode-pen-up")) g.pen_up = a.gcode_pen_up;
+  if (given(a, "--gcode-pen-down")) g.pen_down = a.gcode_pen_down;
+  if (given(a, "--gcode-dwell")) g.dwell_s = a.gcode_dwell;
+  if (given(a, "--gcode-feed")) g.feed = a.gcode_feed;
+  if (given(a, "--gcode-travel-feed")) g.travel_feed = a.gcode_travel_feed;
+  if (given(a, "--gcode-origin")) g.origin = parse_corner(a.gcode_origin);
+  if (given(a, "--gcode-mirror")) {
+    const std::string& m = a.gcode_mirror;
+    if (m != "x" && m != "y" && m != "xy" && m != "none") {
+      throw OptionError("gcode.mirror", "expected x, y, xy or none, got '" + m + "'");
+    }
+    g.mirror_x = m == "x" || m == "xy";
+    g.mirror_y = m == "y" || m == "xy";
+  }
+  if (given(a, "--gcode-park")) g.park = parse_park(a.gcode_park);
+  g.validate();
+  return g;
+}
+
+}  // namespace
 
 void add_plot_options(CLI::App& cmd, PlotArgs& a) {
+  a.cmd = &cmd;
   const std::string group = "Page, pen and plotter";
-  cmd.add_option("--page", a.page, "Page: a4 a3 a5 a2 letter legal tabloid or WxHmm")->group(group);
-  cmd.add_flag("--landscape", a.landscape, "Landscape page")->group(group);
-  cmd.add_option("--margin", a.margin_mm, "Page margin in mm")->capture_default_str()->group(group);
-  cmd.add_option("--width", a.width_mm, "Without --page: physical width in mm (default 0.25 mm/px)")
+  cmd.add_option("--page", a.page,
+                 "Page: a0..a6, b4, b5, letter, legal, tabloid (ledger), or WxH with a unit "
+                 "(210x297mm, 11x17in, 30x20cm)")
       ->group(group);
-  cmd.add_option("--pen-width", a.pen_width_mm,
-                 "Pen width in mm: the point count is solved so the drawing's ink equals the "
-                 "image's at its physical size")
+  cmd.add_flag("--landscape", a.landscape, "Landscape page (the longer side across)")->group(group);
+  cmd.add_option("--margin", a.margin,
+                 lengths_help("Page margins: 1 to 4 lengths, top right bottom left as in CSS"))
+      ->capture_default_str()
+      ->group(group);
+  cmd.add_option("--align", a.align,
+                 "Where the drawing sits inside the margins: centre, top, bottom, left, right or "
+                 "a corner such as top-left")
+      ->capture_default_str()
+      ->group(group);
+  cmd.add_option("--rotate", a.rotate, "Turn the drawing clockwise on the page: 0, 90, 180, 270")
+      ->group(group);
+  cmd.add_option("--width", a.width,
+                 lengths_help("Without --page: the drawing's physical width (default 0.25 mm "
+                              "per pixel)"))
+      ->group(group);
+  cmd.add_option("--pen-width", a.pen_width,
+                 lengths_help("Pen width: the point count is solved so the drawing's ink equals "
+                              "the image's at its physical size"))
+      ->group(group);
+  cmd.add_flag("--pen-circles", a.circles,
+               "With a pen, keep dots as filled circles (default: pen taps, or spirals for dots "
+               "wider than the pen, as a plotter draws them)")
       ->group(group);
   cmd.add_flag("--no-optimize", a.no_optimize,
                "Keep strokes as generated (no Euler-trail merging or pen-up ordering)")
       ->group(group);
-  cmd.add_option("--layer-split-length", a.layer_split_mm,
-                 "Split strokes into layers of at most this drawn length in mm (pen changes)")
+  cmd.add_option("--layer-split-length", a.layer_split,
+                 lengths_help("Split strokes into numbered layers of at most this drawn length "
+                              "(pen changes)"))
+      ->group(group);
+  cmd.add_option("--svg-unit", a.svg_unit,
+                 "Unit of the SVG's width and height: mm (default), cm, in, pt or px (for "
+                 "clients that read mm as pixels)")
+      ->group(group);
+  cmd.add_option("--dpi", a.dpi,
+                 "PNG preview: pixels per inch (default 150 on a page, else one per input "
+                 "pixel)")
       ->group(group);
   PlotSpeeds& v = a.speeds;
-  cmd.add_option("--speed", v.draw_mm_per_s, "Plot-time estimate: drawing speed mm/s")
+  cmd.add_option("--speed", v.draw_mm_per_s,
+                 "Plot-time estimate: drawing speed mm/s (G-code: its feed)")
       ->capture_default_str()
       ->group(group);
-  cmd.add_option("--travel-speed", v.travel_mm_per_s, "Pen-up speed mm/s")
+  cmd.add_option("--travel-speed", v.travel_mm_per_s, "Pen-up speed mm/s (G-code: its feed)")
       ->capture_default_str()
       ->group(group);
-  cmd.add_option("--pen-lift", v.seconds_per_lift, "Seconds per pen lift")
+  cmd.add_option("--pen-lift", v.seconds_per_lift, "Seconds per pen lift (G-code: plus dwells)")
       ->capture_default_str()
       ->group(group);
-  WriteOptions& g = a.gcode;
-  cmd.add_option("--gcode-pen-up", g.gcode_pen_up, "G-code pen-up command")
-      ->capture_default_str()
-      ->group(group);
-  cmd.add_option("--gcode-pen-down", g.gcode_pen_down, "G-code pen-down command")
-      ->capture_default_str()
-      ->group(group);
-  cmd.add_option("--gcode-feed", g.gcode_feed, "G-code drawing feed mm/min")
-      ->capture_default_str()
-      ->group(group);
-  cmd.add_option("--gcode-travel-feed", g.gcode_travel_feed, "G-code travel feed mm/min")
-      ->capture_default_str()
-      ->group(group);
+  const std::string gcode = "G-code";
+  cmd.add_option("--gcode-dialect", a.gcode_dialect, dialect_help())->group(gcode);
+  cmd.add_option("--gcode-pen-up", a.gcode_pen_up, "Pen-up command (one line)")->group(gcode);
+  cmd.add_option("--gcode-pen-down", a.gcode_pen_down, "Pen-down command (one line)")->group(gcode);
+  cmd.add_option("--gcode-dwell", a.gcode_dwell, "Seconds to wait after each pen move (G4)")
+      ->group(gcode);
+  cmd.add_option("--gcode-feed", a.gcode_feed, "Drawing feed mm/min (default 1500)")->group(gcode);
+  cmd.add_option("--gcode-travel-feed", a.gcode_travel_feed, "Pen-up feed mm/min (default 3000)")
+      ->group(gcode);
+  cmd.add_option("--gcode-origin", a.gcode_origin,
+                 "Page corner at the machine's 0,0: bottom-left (default), top-left, "
+                 "bottom-right, top-right")
+      ->group(gcode);
+  cmd.add_option("--gcode-mirror", a.gcode_mirror,
+                 "Flip the drawing on the page: x, y, xy or none (for a reversed axis)")
+      ->group(gcode);
+  cmd.add_option("--gcode-park", a.gcode_park,
+                 "Machine X,Y (mm) where the pen waits at pen changes and at the end "
+                 "(default 0,0)")
+      ->group(gcode);
 }
 
-PlotOptions plot_options(const PlotArgs& a) {
+double pen_width_mm(const PlotArgs& a) {
+  return a.pen_width.empty() ? 0.0 : parse_length(a.pen_width, "pen_width_mm").mm;
+}
+
+PlotOptions plot_options(const PlotArgs& a, Format format) {
   PlotOptions po;
-  if (!a.page.empty()) po.page = parse_page(a.page, a.landscape, a.margin_mm);
-  po.width_mm = a.width_mm;
-  po.pen_width_mm = a.pen_width_mm;
+  if (!a.page.empty()) {
+    Page page = parse_page(a.page, a.landscape);
+    page.margin_mm = parse_margins(a.margin);
+    parse_align(a.align, page);
+    page.rotate = a.rotate;
+    po.page = page;
+  }
+  if (!a.width.empty()) po.width_mm = parse_length(a.width, "width_mm").mm;
+  po.pen_width_mm = pen_width_mm(a);
   po.optimize = !a.no_optimize;
-  po.speeds = a.speeds;
+  po.pen_dots = !a.circles;
+  po.speeds = format == Format::kGcode ? gcode_speeds(gcode_options(a), a.speeds) : a.speeds;
   po.validate();
   return po;
 }
 
 WriteOptions validated_write_options(const PlotArgs& a) {
-  plot_options(a);  // throws when invalid
+  const PlotOptions po = plot_options(a, Format::kSvg);  // throws when invalid
   WriteOptions wo;
-  wo.width_mm = a.width_mm;
-  wo.layer_split_length = a.layer_split_mm;
-  wo.gcode_pen_up = a.gcode.gcode_pen_up;
-  wo.gcode_pen_down = a.gcode.gcode_pen_down;
-  wo.gcode_feed = a.gcode.gcode_feed;
-  wo.gcode_travel_feed = a.gcode.gcode_travel_feed;
+  wo.width_mm = po.width_mm;
+  if (!a.layer_split.empty()) {
+    wo.layer_split_length = parse_length(a.layer_split, "layer_split_length").mm;
+  }
+  wo.svg_unit = parse_unit(a.svg_unit);
+  if (!(a.dpi >= 0.0) || !(a.dpi <= 4800.0)) {
+    throw OptionError("dpi", "must be a resolution in pixels per inch, 1..4800");
+  }
+  wo.gcode = gcode_options(a);
   wo.validate();
   return wo;
+}
+
+std::vector<std::string> plot_warnings(const PlotArgs& a, Format format) {
+  std::vector<std::string> out;
+  auto unused = [&](const char* flag, const std::string& why) {
+    if (given(a, flag)) out.push_back(std::string("warning: ") + flag + " " + why);
+  };
+  if (a.page.empty()) {
+    for (const char* f : {"--margin", "--landscape", "--align", "--rotate"}) {
+      unused(f, "has no effect without --page");
+    }
+  } else {
+    unused("--width", "has no effect with --page (the page sets the size)");
+  }
+  if (a.pen_width.empty()) unused("--pen-circles", "has no effect without --pen-width");
+  if (format != Format::kGcode) {
+    for (const char* f :
+         {"--gcode-dialect", "--gcode-pen-up", "--gcode-pen-down", "--gcode-dwell", "--gcode-feed",
+          "--gcode-travel-feed", "--gcode-origin", "--gcode-mirror", "--gcode-park"}) {
+      unused(f, "only applies to G-code output");
+    }
+  } else {
+    for (const char* f : {"--speed", "--travel-speed"}) {
+      unused(f, "is not used: the G-code's plot-time estimate follows its feeds");
+    }
+  }
+  if (format != Format::kPng) unused("--dpi", "only applies to PNG output");
+  if (format != Format::kSvg) unused("--svg-unit", "only applies to SVG output");
+  return out;
+}
+
+LengthUnit report_unit(const PlotArgs& a) {
+  if (!a.page.empty()) return parse_page(a.page, a.landscape).unit;
+  if (!a.width.empty()) return parse_length(a.width, "width_mm").unit;
+  return LengthUnit::kMm;
 }
 
 std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string& path,
                        Format format) {
   WriteOptions wo = validated_write_options(a);
   wo.width_mm = r.width_mm;
-  wo.layer_split_length = a.layer_split_mm / r.mm_per_unit;
+  wo.layer_split_length /= r.mm_per_unit;
+  wo.placement = r.placement;
+  constexpr double kPagePreviewDpi = 150.0;
+  const double dpi = a.dpi > 0 ? a.dpi : r.placement ? kPagePreviewDpi : 0.0;
+  if (dpi > 0) wo.png_scale = dpi / 25.4 * r.mm_per_unit;
   write_drawing(r.drawing, path, format, wo);
+  const LengthUnit u = report_unit(a);
+  const double pen =
+      (r.drawing.lines.empty() ? r.drawing.dot_diameter : r.drawing.line_width) * r.mm_per_unit;
   char line[512];
   std::snprintf(line, sizeof line,
-                "plot: %zu pen lifts (lower bound %zu; %zu before optimising), drawn %.0f mm, "
-                "travel %.0f mm (%.0f before), %zu vertices, pen %.3g mm, about %.0f min",
-                r.after.strokes, r.after.stroke_lower_bound, r.before.strokes, r.after.drawn_length,
-                r.after.travel_length, r.before.travel_length, r.after.vertices,
-                r.drawing.lines.empty() ? r.drawing.dot_diameter * r.mm_per_unit
-                                        : r.drawing.line_width * r.mm_per_unit,
-                r.seconds / 60.0);
+                "plot: %zu pen lifts (lower bound %zu; %zu before optimising), drawn %s, travel "
+                "%s (%s before), %zu vertices, pen %s, about %.0f min",
+                r.after.strokes, r.after.stroke_lower_bound, r.before.strokes,
+                format_length(r.after.drawn_length, u, 4).c_str(),
+                format_length(r.after.travel_length, u, 4).c_str(),
+                format_length(r.before.travel_length, u, 4).c_str(), r.after.vertices,
+                format_length(pen, u).c_str(), r.seconds / 60.0);
   return line;
 }
 

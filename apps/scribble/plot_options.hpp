@@ -3,37 +3,57 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/plot.hpp"
+#include "scribble/units.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
 
+// The flags as typed; lengths are text with an optional unit (a bare number is mm).
 struct PlotArgs {
-  std::string page;  // empty: no page
+  CLI::App* cmd = nullptr;  // to tell which flags were given
+  std::string page;         // empty: no page
   bool landscape = false;
-  double margin_mm = Page{}.margin_mm;
-  double width_mm = 0.0;      // without a page: physical width (default 0.25 mm per pixel)
-  double pen_width_mm = 0.0;  // > 0: a real pen; the point count is solved for equal ink
+  std::string margin = "10mm";
+  std::string align = "centre";
+  int rotate = 0;
+  std::string width;      // without a page: physical width (default 0.25 mm per pixel)
+  std::string pen_width;  // a real pen; the point count is solved for equal ink
   bool no_optimize = false;
-  double layer_split_mm = 0.0;  // split strokes into layers of this drawn length
-  PlotSpeeds speeds;            // plot-time estimate; defaults are the library's
-  WriteOptions gcode;  // G-code pen commands and feeds (only those fields are set from flags)
+  bool circles = false;     // keep dots as filled circles even with a pen
+  std::string layer_split;  // split strokes into layers of this drawn length
+  std::string svg_unit = "mm";
+  double dpi = 0.0;   // PNG: pixels per inch (0: 150 on a page, else 1 per pixel)
+  PlotSpeeds speeds;  // plot-time estimate; defaults are the library's
+  std::string gcode_dialect = "grbl-z";
+  std::string gcode_pen_up, gcode_pen_down, gcode_origin, gcode_mirror, gcode_park;
+  double gcode_dwell = 0.0, gcode_feed = 0.0, gcode_travel_feed = 0.0;
 };
 
 void add_plot_options(CLI::App& cmd, PlotArgs& args);
 
-// The library's plot options from the flags (page parsed, values checked): throws Error.
-PlotOptions plot_options(const PlotArgs& args);
+// The library's plot options from the flags (page parsed, values checked; for G-code the
+// time estimate follows its feeds): throws Error.
+PlotOptions plot_options(const PlotArgs& args, Format format);
+// The pen width in mm (0 without --pen-width).
+double pen_width_mm(const PlotArgs& args);
 
 // Checks every page, pen and plotter option (before any work is done) and returns the write
 // options they give. Throws Error naming the flag.
 WriteOptions validated_write_options(const PlotArgs& args);
 
+// One line per flag that is given but has no effect, or is overridden (for `format`).
+std::vector<std::string> plot_warnings(const PlotArgs& args, Format format);
+
+// The unit reports use: the page's, else --width's, else mm.
+LengthUnit report_unit(const PlotArgs& args);
+
 // Writes the plot stage's drawing and returns a one-line report of pen lifts, drawn and travel
-// length (mm) and plot time.
+// length and plot time (the G-code's feeds when writing G-code).
 std::string write_plot(const PlotResult& plotted, const PlotArgs& args, const std::string& path,
                        Format format);
 
