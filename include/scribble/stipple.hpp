@@ -17,7 +17,8 @@ enum class StippleMethod {
   kSample,  // density-proportional random placement only (the initialiser of the others)
 };
 
-// "cccvt" | "wcvt" | "sample"; throws OptionError("method", ...) otherwise.
+// "cccvt" | "wcvt" | "sample" in any ASCII case; throws OptionError("method", ...) otherwise,
+// naming the closest method when there is one (names.hpp).
 StippleMethod parse_stipple_method(std::string_view name);
 std::string_view stipple_method_name(StippleMethod method);
 

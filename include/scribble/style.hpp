@@ -48,8 +48,8 @@ struct StyleInfo {
 std::span<const StyleInfo> styles();
 const StyleInfo& style_info(Style style);
 
-// Style names as on the command line; parse_style throws OptionError("style", ...) for unknown
-// names, listing the known ones.
+// Style names as on the command line. parse_style ignores ASCII case ("Voronoi") and throws
+// OptionError("style", ...) for unknown names, with the closest name (names.hpp) and the list.
 Style parse_style(std::string_view name);
 std::string_view style_name(Style style);
 std::string style_list();  // "stipples, tsp, mst, ..." for help texts

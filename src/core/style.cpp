@@ -4,6 +4,7 @@
 #include <array>
 
 #include "scribble/error.hpp"
+#include "scribble/names.hpp"
 
 namespace scribble {
 namespace {
@@ -35,6 +36,13 @@ constexpr bool in_enum_order() {
 static_assert(in_enum_order(), "kStyles rows must follow the order of enum Style");
 static_assert(kStyles.back().style == Style::kRdLoopRound, "a style is missing from kStyles");
 
+constexpr std::array<std::string_view, kStyles.size()> style_names() {
+  std::array<std::string_view, kStyles.size()> names{};
+  for (std::size_t i = 0; i < kStyles.size(); ++i) names[i] = kStyles[i].name;
+  return names;
+}
+constexpr std::array<std::string_view, kStyles.size()> kStyleNames = style_names();
+
 }  // namespace
 
 std::span<const StyleInfo> styles() { return kStyles; }
@@ -47,9 +55,11 @@ const StyleInfo& style_info(Style style) {
 
 Style parse_style(std::string_view name) {
   for (const StyleInfo& s : kStyles) {
-    if (s.name == name) return s.style;
+    if (same_name(s.name, name)) return s.style;
   }
-  throw OptionError("style", "unknown style '" + std::string(name) + "' (" + style_list() + ")");
+  std::string why = "unknown style '" + std::string(name) + "'";
+  if (const std::string hint = did_you_mean(name, kStyleNames); !hint.empty()) why += ", " + hint;
+  throw OptionError("style", why + " (" + style_list() + ")");
 }
 
 std::string_view style_name(Style style) { return style_info(style).name; }

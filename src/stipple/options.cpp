@@ -1,33 +1,43 @@
 // Stipple options: method names, validation, and the dot-count rule of equal ink
 // (n dots of diameter d carry n pi d^2 / 4 = the image's ink; Ahmed 2015).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "scribble/error.hpp"
 #include "scribble/limits.hpp"
+#include "scribble/names.hpp"
 #include "scribble/stipple.hpp"
 
 namespace scribble {
 
+namespace {
+
+// The method names, in the order of enum StippleMethod.
+constexpr std::array<std::string_view, 3> kMethodNames{"cccvt", "wcvt", "sample"};
+static_assert(static_cast<std::size_t>(StippleMethod::kSample) + 1 == kMethodNames.size(),
+              "a method is missing from kMethodNames");
+
+}  // namespace
+
 StippleMethod parse_stipple_method(std::string_view name) {
-  if (name == "cccvt") return StippleMethod::kCccvt;
-  if (name == "wcvt") return StippleMethod::kWcvt;
-  if (name == "sample") return StippleMethod::kSample;
-  throw OptionError("method", "unknown method '" + std::string(name) + "' (cccvt, wcvt, sample)");
+  for (std::size_t i = 0; i < kMethodNames.size(); ++i) {
+    if (same_name(kMethodNames[i], name)) return static_cast<StippleMethod>(i);
+  }
+  std::string why = "unknown method '" + std::string(name) + "'";
+  if (const std::string hint = did_you_mean(name, kMethodNames); !hint.empty()) why += ", " + hint;
+  why += " (";
+  for (std::size_t i = 0; i < kMethodNames.size(); ++i) {
+    why += (i == 0 ? "" : ", ") + std::string(kMethodNames[i]);
+  }
+  throw OptionError("method", why + ")");
 }
 
 std::string_view stipple_method_name(StippleMethod method) {
-  switch (method) {
-    case StippleMethod::kCccvt:
-      return "cccvt";
-    case StippleMethod::kWcvt:
-      return "wcvt";
-    case StippleMethod::kSample:
-      return "sample";
-  }
-  return "?";
+  const auto i = static_cast<std::size_t>(method);
+  return i < kMethodNames.size() ? kMethodNames[i] : "?";
 }
 
 void StippleOptions::validate() const {

@@ -1,10 +1,14 @@
-// Name matching: the distance, the suggestion threshold and case.
+// Name matching: the distance, the suggestion threshold, case, and the style parser that uses
+// them.
 #include "scribble/names.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <string>
+
+#include "scribble/error.hpp"
+#include "scribble/style.hpp"
 
 namespace scribble {
 namespace {
@@ -56,6 +60,36 @@ TEST(NamesTest, NoSuggestionForFarWords) {
 TEST(NamesTest, DidYouMeanText) {
   EXPECT_EQ(did_you_mean("voronio", kNames), "did you mean 'voronoi'?");
   EXPECT_EQ(did_you_mean("sketchy", kNames), "");
+}
+
+TEST(NamesTest, ParseStyleIgnoresCase) {
+  EXPECT_EQ(parse_style("voronoi"), Style::kVoronoi);
+  EXPECT_EQ(parse_style("Voronoi"), Style::kVoronoi);
+  EXPECT_EQ(parse_style("VORONOI"), Style::kVoronoi);
+  EXPECT_EQ(parse_style("Rd-Loop-Round"), Style::kRdLoopRound);
+  for (const StyleInfo& s : styles()) EXPECT_EQ(parse_style(s.name), s.style) << s.name;
+}
+
+std::string style_error(std::string_view name) {
+  try {
+    parse_style(name);
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "style");
+    return e.reason();
+  }
+  ADD_FAILURE() << "no error for " << name;
+  return "";
+}
+
+TEST(NamesTest, ParseStyleSuggestsTheClosestStyle) {
+  const std::string near = style_error("voronio");
+  EXPECT_NE(near.find("unknown style 'voronio'"), std::string::npos) << near;
+  EXPECT_NE(near.find("did you mean 'voronoi'?"), std::string::npos) << near;
+  EXPECT_NE(near.find(style_list()), std::string::npos) << near;
+  EXPECT_NE(style_error("rd-loop-rund").find("did you mean 'rd-loop-round'?"), std::string::npos);
+  const std::string far = style_error("sketchy");
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+  EXPECT_NE(far.find(style_list()), std::string::npos) << far;
 }
 
 }  // namespace
