@@ -9,6 +9,7 @@
 #include "option_flags.hpp"
 #include "scribble/error.hpp"
 #include "signals.hpp"
+#include "suggest.hpp"
 
 int main(int argc, char** argv) {
   using namespace scribble::cli;
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
       return app.exit(e);
     } catch (const CLI::ParseError& e) {
-      std::cerr << "scribble: usage: " << printable(e.what()) << " (see --help)\n";
+      std::cerr << "scribble: usage: " << printable(usage_message(app, e)) << " (see --help)\n";
       return 2;
     }
     for (auto& run : runners) run();
