@@ -119,6 +119,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
       summary(global, "warning: --points is not used: --pen-width solves the point count");
     }
+    if (ro.plot.dot_size_mm > 0 && style_info(ro.connect.style).family != StyleFamily::kDots) {
+      summary(global, "warning: --dot-size has no effect on a line style");
+    }
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);

@@ -6,7 +6,7 @@
 namespace scribble::cli {
 
 std::span<const OptionFlag> option_flags() {
-  static constexpr std::array<OptionFlag, 42> kFlags{{
+  static constexpr std::array<OptionFlag, 43> kFlags{{
       {"style", "--style", "render"},
       {"method", "--method", "stipple"},
       {"count", "--points", "stipple"},
@@ -28,6 +28,7 @@ std::span<const OptionFlag> option_flags() {
       {"seconds_per_lift", "--pen-lift", "render"},
       {"layer_split_length", "--layer-split-length", "render"},
       {"align", "--align", "render"},
+      {"dot_size_mm", "--dot-size", "render"},
       {"rotate", "--rotate", "render"},
       {"svg_unit", "--svg-unit", "render"},
       {"dpi", "--dpi", "render"},

@@ -103,6 +103,10 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                  lengths_help("Pen width: the point count is solved so the drawing's ink equals "
                               "the image's at its physical size"))
       ->group(group);
+  cmd.add_option("--dot-size", a.dot_size,
+                 lengths_help("Stipples with a pen: the dots' diameter, at least the pen's "
+                              "(default the pen's width; wider dots are drawn as spirals)"))
+      ->group(group);
   cmd.add_flag("--pen-circles", a.circles,
                "With a pen, keep dots as filled circles (default: pen taps, or spirals for dots "
                "wider than the pen, as a plotter draws them)")
@@ -170,6 +174,7 @@ PlotOptions plot_options(const PlotArgs& a, Format format) {
   }
   if (!a.width.empty()) po.width_mm = parse_length(a.width, "width_mm").mm;
   po.pen_width_mm = pen_width_mm(a);
+  if (!a.dot_size.empty()) po.dot_size_mm = parse_length(a.dot_size, "dot_size_mm").mm;
   po.optimize = !a.no_optimize;
   po.pen_dots = !a.circles;
   po.speeds = format == Format::kGcode ? gcode_speeds(gcode_options(a), a.speeds) : a.speeds;

@@ -23,6 +23,7 @@ struct PlotArgs {
   int rotate = 0;
   std::string width;      // without a page: physical width (default 0.25 mm per pixel)
   std::string pen_width;  // a real pen; the point count is solved for equal ink
+  std::string dot_size;   // dots with a pen: their diameter (default the pen's width)
   bool no_optimize = false;
   bool circles = false;     // keep dots as filled circles even with a pen
   std::string layer_split;  // split strokes into layers of this drawn length

@@ -113,6 +113,9 @@ struct PlotOptions {
   // > 0: the pen's width in mm; the drawing is written with it (render() solves the point
   // count so that this pen lays down the image's ink).
   double pen_width_mm = 0.0;
+  // Dots with a pen: their diameter in mm (0: the pen's width). Wider dots are drawn as
+  // spirals (pen_dot); render() solves the point count for dots of this size.
+  double dot_size_mm = 0.0;
   bool optimize = true;  // optimize_strokes: fewest pen lifts, shorter pen-up travel
   // With a pen: dots become pen strokes (dots_as_pen_strokes), as the plotter draws them.
   bool pen_dots = true;

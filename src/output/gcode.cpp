@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
+#include <vector>
 
 #include "output/encode.hpp"
 #include "output/number_format.hpp"
 #include "scribble/error.hpp"
 #include "scribble/limits.hpp"
+#include "scribble/names.hpp"
 
 namespace scribble {
 namespace {
@@ -41,12 +42,6 @@ GcodeOptions marlin_servo() {
   g.pen_down = "M400 M280 P0 S30";
   g.dwell_s = 0.15;
   return g;
-}
-
-std::string lower(std::string_view text) {
-  std::string s(text);
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 // One printable line: a pen command must not smuggle more commands into the file.
@@ -86,14 +81,17 @@ std::span<const GcodeDialect> gcode_dialects() {
 }
 
 GcodeOptions gcode_dialect(std::string_view name) {
-  const std::string s = lower(name);
-  std::string names;
+  std::vector<std::string_view> names;
   for (const GcodeDialect& d : gcode_dialects()) {
-    if (s == d.name) return d.options;
-    names += (names.empty() ? "" : ", ") + std::string(d.name);
+    if (same_name(name, d.name)) return d.options;
+    names.push_back(d.name);
   }
-  throw OptionError("gcode.dialect",
-                    "unknown G-code dialect '" + std::string(name) + "' (known: " + names + ")");
+  std::string list;
+  for (std::string_view n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+  const std::string hint = did_you_mean(name, names);
+  throw OptionError("gcode.dialect", "unknown G-code dialect '" + std::string(name) + "'" +
+                                         (hint.empty() ? "" : ", " + hint) + " (known: " + list +
+                                         ")");
 }
 
 void GcodeOptions::validate() const {

@@ -367,7 +367,9 @@ RenderOptions resolved(const RenderOptions& options, const Image& image) {
   const Style style = o.connect.style;
   o.preprocess = o.preprocess.value_or(style_info(style).preprocess);
   if (o.plot.pen_width_mm > 0.0) {
-    o.ink.fixed_width = o.plot.pen_width_mm / plot_mm_per_unit(image.width, image.height, o.plot);
+    const bool dots = style_info(style).family == StyleFamily::kDots;
+    const double mm = dots && o.plot.dot_size_mm > 0.0 ? o.plot.dot_size_mm : o.plot.pen_width_mm;
+    o.ink.fixed_width = mm / plot_mm_per_unit(image.width, image.height, o.plot);
     if (o.ink.fixed_width > std::max(image.width, image.height) / 4.0) {
       throw OptionError("pen_width_mm", "is wider than a quarter of the drawing");
     }

@@ -8,6 +8,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/limits.hpp"
+#include "scribble/names.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble {
@@ -94,7 +95,11 @@ Page parse_page(std::string_view name, bool landscape) {
     if (s == p.name) page.width_mm = p.w, page.height_mm = p.h, page.unit = p.unit, found = true;
   }
   if (!found && !parse_sides(s, page)) {
-    throw OptionError("page", "expected " + page_names() + ", got '" + std::string(name) + "'");
+    std::vector<std::string_view> names;
+    for (const NamedPage& p : kPages) names.push_back(p.name);
+    const std::string hint = did_you_mean(name, names);
+    throw OptionError("page", "unknown page '" + std::string(name) + "'" +
+                                  (hint.empty() ? "" : ", " + hint) + " (" + page_names() + ")");
   }
   if (!(page.width_mm > 0 && page.height_mm > 0) || page.width_mm > limits::kMaxPhysicalMm ||
       page.height_mm > limits::kMaxPhysicalMm) {

@@ -22,18 +22,22 @@ Polyline pen_dot(const Point& c, double diameter, double pen_width) {
   }
   const double pitch = kSpiralPitch * pen_width;
   const double turns = reach / pitch;
-  // Chords that cut at most 1/200 pen width inside the circle they follow (so the ink's edge
-  // stays within 1 % of a pen of the dot's rim), and at least 12 per turn.
-  const double step = std::min(2.0 * std::numbers::pi / 12.0,
-                               2.0 * std::acos(std::max(0.0, 1.0 - 0.005 * pen_width / reach)));
+  // Angle steps whose chords cut at most `depth` inside the circle they follow, and at least
+  // 12 per turn: the spiral's turns overlap by a fifth of the pen, so they may cut 1/20 pen;
+  // the rim is the ink's edge, kept within 1 % of a pen of the dot's.
+  auto step_for = [&](double depth) {
+    return std::min(2.0 * std::numbers::pi / 12.0,
+                    2.0 * std::acos(std::max(0.0, 1.0 - depth * pen_width / reach)));
+  };
+  const double spiral_step = step_for(0.05), rim_step = step_for(0.005);
   const double spiral_end = 2.0 * std::numbers::pi * turns;
   Polyline out;
-  for (double a = 0.0; a < spiral_end; a += step) {
+  for (double a = 0.0; a < spiral_end; a += spiral_step) {
     const double r = reach * a / spiral_end;
     out.points.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
   }
   // One full turn at the reach closes the rim.
-  const auto rim = static_cast<int>(std::ceil(2.0 * std::numbers::pi / step));
+  const auto rim = static_cast<int>(std::ceil(2.0 * std::numbers::pi / rim_step));
   for (int k = 0; k <= rim; ++k) {
     const double a = spiral_end + 2.0 * std::numbers::pi * k / rim;
     out.points.push_back({c.x + reach * std::cos(a), c.y + reach * std::sin(a)});

@@ -43,6 +43,12 @@ void PlotOptions::validate() const {
   if (!(pen_width_mm >= 0.0) || !(pen_width_mm <= limits::kMaxPhysicalMm)) {
     throw OptionError("pen_width_mm", "must be a positive width in mm");
   }
+  if (!(dot_size_mm >= 0.0) || !(dot_size_mm <= limits::kMaxPhysicalMm)) {
+    throw OptionError("dot_size_mm", "must be a diameter in mm");
+  }
+  if (dot_size_mm > 0.0 && !(dot_size_mm >= pen_width_mm && pen_width_mm > 0.0)) {
+    throw OptionError("dot_size_mm", "needs a pen width, and a pen no wider than the dot");
+  }
   if (!(speeds.seconds_per_lift >= 0.0) || !std::isfinite(speeds.seconds_per_lift)) {
     throw OptionError("seconds_per_lift", "must be a time in seconds >= 0");
   }
@@ -69,8 +75,11 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
     r.mm_per_unit = plot_mm_per_unit(drawing.width, drawing.height, o);
   }
   if (o.pen_width_mm > 0.0) {
-    (r.drawing.lines.empty() ? r.drawing.dot_diameter : r.drawing.line_width) =
-        o.pen_width_mm / r.mm_per_unit;
+    if (r.drawing.lines.empty()) {
+      r.drawing.dot_diameter = (o.dot_size_mm > 0 ? o.dot_size_mm : o.pen_width_mm) / r.mm_per_unit;
+    } else {
+      r.drawing.line_width = o.pen_width_mm / r.mm_per_unit;
+    }
   }
   r.width_mm = r.drawing.width * r.mm_per_unit;
   r.before = in_mm(plot_stats(r.drawing), r.mm_per_unit);
