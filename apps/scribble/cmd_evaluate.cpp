@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "scribble/density.hpp"
@@ -139,19 +140,23 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
       "else the drawing's distinct vertices plus dots. See docs/evaluate.md.\n\n"
       "Examples:\n"
       "  scribble evaluate photo.png out.svg\n"
+      "  scribble evaluate out.svg            # against the built-in sample\n"
       "  scribble evaluate photo.png out.svg --points 10000 --json > tone.json\n"
       "  scribble evaluate chart.png out.svg --sigma 2 4 8\n"
       "  scribble chart --kind patches -o p.png && scribble render p.png -o p.svg &&\n"
       "    scribble evaluate p.png p.svg --patches");
   struct Args {
+    std::vector<std::string> files;  // [INPUT] RENDERING
     std::string input, rendering;
     EvalOptions eval;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("INPUT", args->input, "The original image (PNG, JPEG, PNM): the target")
-      ->required();
-  cmd->add_option("RENDERING", args->rendering, "An SVG written by scribble")->required();
+  cmd->add_option("INPUT RENDERING", args->files,
+                  "The original image (PNG, JPEG, PNM; default: the built-in sample) and an SVG "
+                  "written by scribble")
+      ->required()
+      ->expected(1, 2);
   cmd->add_option("--sigma", args->eval.sigmas, "Blur sigmas in input pixels (several allowed)")
       ->expected(1, 64);
   cmd->add_option("--points", args->eval.point_count,
@@ -167,14 +172,17 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
     args->eval.validate();
     args->eval.progress = progress_bar(global);
     const bool estimated_n = args->eval.sigmas.empty() && args->eval.point_count == 0;
+    args->input = args->files.size() == 2 ? args->files[0] : "";
+    args->rendering = args->files.back();
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, 0.0);
     const Drawing drawing = source_drawing(read_svg_file(args->rendering));
     const ToneReport report = evaluate(drawing, darkness(image), args->eval);
+    const std::string target = args->input.empty() ? "built-in sample" : args->input;
     if (args->json) {
-      print_json(report, args->input, args->rendering);
+      print_json(report, target, args->rendering);
     } else {
-      print_table(report, args->input, args->rendering, estimated_n);
+      print_table(report, target, args->rendering, estimated_n);
     }
   };
 }

@@ -1,6 +1,7 @@
 // scribble stats: plot statistics of a scribble SVG (pen lifts, drawn and travel length,
 // vertices, file size per vertex, plot-time estimate), optionally after optimising.
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "cli.hpp"
@@ -48,12 +49,21 @@ Runner add_stats_command(CLI::App& app, const GlobalOptions& global) {
     const char* unit = mm > 0 ? "mm" : "units";
     auto report = [&](const char* label, const PlotResult& r) {
       const PlotStats& s = r.after;
+      char pen[128] = "";
+      if (!r.drawing.lines.empty()) {
+        std::snprintf(pen, sizeof pen, ", line width %.4g %s", r.drawing.line_width * r.mm_per_unit,
+                      unit);
+      }
+      if (!r.drawing.dots.empty()) {
+        const std::size_t used = std::strlen(pen);
+        std::snprintf(pen + used, sizeof pen - used, ", %zu dots of %.4g %s", r.drawing.dots.size(),
+                      r.drawing.dot_diameter * r.mm_per_unit, unit);
+      }
       std::printf(
           "%s: %zu strokes (pen lifts; lower bound %zu), %zu vertices, %zu segments, drawn "
-          "%.1f %s, travel %.1f %s, line width %.4g, dots %zu, %.1f bytes/vertex, about %.0f "
-          "min\n",
+          "%.1f %s, travel %.1f %s%s, %.1f bytes/vertex, about %.0f min\n",
           label, s.strokes, s.stroke_lower_bound, s.vertices, s.segments, s.drawn_length, unit,
-          s.travel_length, unit, r.drawing.line_width * r.mm_per_unit, r.drawing.dots.size(),
+          s.travel_length, unit, pen,
           s.vertices > 0 ? bytes / static_cast<double>(s.vertices) : 0.0, r.seconds / 60.0);
     };
     report(args->input.c_str(), plot(d, po));

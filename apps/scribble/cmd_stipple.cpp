@@ -11,6 +11,7 @@
 #include "scribble/points.hpp"
 #include "scribble/preprocess.hpp"
 #include "scribble/stipple.hpp"
+#include "scribble/tsp.hpp"
 #include "scribble/write.hpp"
 
 namespace scribble::cli {
@@ -32,6 +33,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble stipple -o dots.svg -n 10000        # built-in sample image\n"
       "  scribble stipple photo.jpg -o pts.txt -n 20000 --preprocess --contrast 8\n"
       "  scribble stipple photo.png -o dots.pdf --dot-diameter 1.5 --method wcvt\n"
+      "  scribble stipple -o stipples.tsp -n 5000    # a TSPLIB instance (pixels x 100)\n"
       "  scribble stipple photo.png -o - -n 5000 --preprocess | scribble connect --style tsp -o "
       "tsp.svg");
   struct Args {
@@ -46,7 +48,9 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
-  cmd->add_option("-o,--output", args->output, "Output: .txt points, or .svg .eps .pdf .png dots")
+  cmd->add_option(
+         "-o,--output", args->output,
+         "Output: .txt points, .tsp (TSPLIB, for TSP solvers), or .svg .eps .pdf .png dots")
       ->required();
   auto* count = cmd->add_option("-n,--points", args->count,
                                 "Number of points (default " + std::to_string(args->count) + ")");
@@ -74,7 +78,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     args->tone.validate();
     // "-" writes the point format to stdout (for piping into `scribble connect`).
     const std::string ext = args->output == "-" ? "txt" : extension_of(args->output);
-    if (ext != "txt") format_for_path(args->output);  // reject unknown extensions before work
+    if (ext != "txt" && ext != "tsp") format_for_path(args->output);  // fail before any work
 
     const Image image = load_input(args->input, global);
     const DensityMap original = darkness(image);
@@ -91,7 +95,17 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     so.validate();
     const StippleResult r = stipple(density, so);
 
-    if (ext == "txt") {
+    if (ext == "tsp") {
+      // TSPLIB rounds each distance to an integer: hundredths of a pixel keep the tour's shape.
+      constexpr double kTsplibScale = 100.0;
+      TsplibProblem problem;
+      problem.name = "scribble-stipples";
+      for (const Point& p : r.points)
+        problem.points.push_back({p.x * kTsplibScale, p.y * kTsplibScale});
+      write_tsplib_problem(args->output, problem,
+                           "stipples of a " + std::to_string(image.width) + "x" +
+                               std::to_string(image.height) + " image, pixel coordinates x 100");
+    } else if (ext == "txt") {
       PointSet set;
       set.width = image.width;
       set.height = image.height;

@@ -108,6 +108,13 @@ std::int64_t tour_length(const TsplibProblem& problem, const std::vector<int>& o
 // no uncrossing pass, since rounded distances need not prefer uncrossed tours).
 TourResult solve_tsplib(const TsplibProblem& problem, const TourOptions& options);
 
+// A TSPLIB .tsp file of the problem's points (EUC_2D unless the problem says otherwise; the
+// coordinates as given, 3 decimals), readable by parse_tsplib and other TSP solvers.
+std::string format_tsplib_problem(const TsplibProblem& problem, const std::string& comment);
+// Writes it atomically ("-" = stdout). Throws Error(path, ...) on failure.
+void write_tsplib_problem(const std::string& path, const TsplibProblem& problem,
+                          const std::string& comment);
+
 // A TSPLIB .tour file for `order` (0-based indices written 1-based).
 std::string format_tsplib_tour(const std::string& name, const std::vector<int>& order,
                                const std::string& comment);

@@ -364,6 +364,25 @@ std::string format_tsplib_tour(const std::string& name, const std::vector<int>& 
   return out;
 }
 
+std::string format_tsplib_problem(const TsplibProblem& p, const std::string& comment) {
+  std::string out = "NAME : " + p.name + "\n";
+  if (!comment.empty()) out += "COMMENT : " + comment + "\n";
+  out += "TYPE : TSP\nDIMENSION : " + std::to_string(p.points.size()) +
+         "\nEDGE_WEIGHT_TYPE : " + std::string(edge_weight_name(p.weight_type)) +
+         "\nNODE_COORD_SECTION\n";
+  char line[96];
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    std::snprintf(line, sizeof line, "%zu %.3f %.3f\n", i + 1, p.points[i].x, p.points[i].y);
+    out += line;
+  }
+  return out + "EOF\n";
+}
+
+void write_tsplib_problem(const std::string& path, const TsplibProblem& problem,
+                          const std::string& comment) {
+  detail::write_output(path, format_tsplib_problem(problem, comment));
+}
+
 void write_tsplib_tour(const std::string& path, const std::string& name,
                        const std::vector<int>& order, const std::string& comment) {
   detail::write_output(path, format_tsplib_tour(name, order, comment));

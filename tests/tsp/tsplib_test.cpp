@@ -211,5 +211,20 @@ TEST(Tsplib, EdgeWeightNamesRoundTrip) {
   EXPECT_EQ(edge_weight_list(), "EUC_2D, CEIL_2D, ATT, GEO, MAN_2D, MAX_2D");
 }
 
+// A written instance reads back as the same points (to the 3 decimals written).
+TEST(Tsplib, WrittenProblemsReadBack) {
+  TsplibProblem p;
+  p.name = "round-trip";
+  p.points = test::random_points(500, 7, 512.0, 300.0);
+  const TsplibProblem q = parse_tsplib(format_tsplib_problem(p, "a comment"), "mem");
+  EXPECT_EQ(q.name, "round-trip");
+  EXPECT_EQ(q.weight_type, EdgeWeightType::euc_2d);
+  ASSERT_EQ(q.points.size(), p.points.size());
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    EXPECT_NEAR(q.points[i].x, p.points[i].x, 5e-4);
+    EXPECT_NEAR(q.points[i].y, p.points[i].y, 5e-4);
+  }
+}
+
 }  // namespace
 }  // namespace scribble
