@@ -37,7 +37,8 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("POINTS", args->input, "Point file, or - for stdin (default)");
-  cmd->add_option("-o,--output", args->output, "Output file (.svg .eps .pdf .png) or -")
+  cmd->add_option("-o,--output", args->output,
+                  "Output file (.svg .eps .pdf .png .hpgl .gcode) or -")
       ->required();
   cmd->add_option("--style", args->style, "Line style: " + style_list() + " (default delaunay)");
   cmd->add_option("--bbox", args->bbox, "XL YB XR YT: frame and EPS %%BoundingBox")->expected(4);

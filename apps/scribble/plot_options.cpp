@@ -4,6 +4,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/gcode.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble::cli {
@@ -190,8 +191,9 @@ WriteOptions validated_write_options(const PlotArgs& a) {
     wo.layer_split_length = parse_length(a.layer_split, "layer_split_length").mm;
   }
   wo.svg_unit = parse_unit(a.svg_unit);
-  if (!(a.dpi >= 0.0) || !(a.dpi <= 4800.0)) {
-    throw OptionError("dpi", "must be a resolution in pixels per inch, 1..4800");
+  if (!(a.dpi >= 0.0) || !(a.dpi <= limits::kMaxDpi)) {
+    throw OptionError("dpi", "must be a resolution in pixels per inch, up to " +
+                                 std::to_string(static_cast<int>(limits::kMaxDpi)));
   }
   wo.gcode = gcode_options(a);
   wo.validate();

@@ -30,7 +30,8 @@ struct GcodeOptions {
   std::optional<Point> park;
 
   // Throws OptionError("gcode.<member>") unless feeds are in (0, limits::kMaxFeed], the dwell in
-  // [0, 60] s, the park position finite, and each pen command one line of printable text.
+  // [0, limits::kMaxDwellSeconds], the park position within limits::kMaxPhysicalMm, and each
+  // pen command one line of printable text.
   void validate() const;
 };
 

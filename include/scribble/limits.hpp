@@ -20,8 +20,11 @@ inline constexpr double kMaxCoordinate = 1e9;
 
 // Physical sizes (mm): a page, a --width, a pen. 100 m is beyond any plotter.
 inline constexpr double kMaxPhysicalMm = 1e5;
-// G-code feed rates (mm/min).
+// G-code feed rates (mm/min), and the wait after a pen move (s).
 inline constexpr double kMaxFeed = 1e6;
+inline constexpr double kMaxDwellSeconds = 60.0;
+// PNG previews: pixels per inch (the raster itself is bounded by rasterize()).
+inline constexpr double kMaxDpi = 4800.0;
 // Worker threads a stage may be asked for.
 inline constexpr int kMaxThreads = 256;
 

@@ -101,8 +101,10 @@ void GcodeOptions::validate() const {
   if (!(travel_feed > 0.0) || !(travel_feed <= limits::kMaxFeed)) {
     throw OptionError("gcode.travel_feed", feed_range);
   }
-  if (!(dwell_s >= 0.0) || !(dwell_s <= 60.0)) {
-    throw OptionError("gcode.dwell_s", "must be a time in seconds, 0..60");
+  if (!(dwell_s >= 0.0) || !(dwell_s <= limits::kMaxDwellSeconds)) {
+    throw OptionError("gcode.dwell_s",
+                      "must be a time in seconds, 0.." +
+                          std::to_string(static_cast<int>(limits::kMaxDwellSeconds)));
   }
   if (!one_printable_line(pen_up)) {
     throw OptionError("gcode.pen_up", "must be one line of printable text");

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "output/encode.hpp"
 #include "output/number_format.hpp"
 #include "scribble/error.hpp"
+#include "scribble/gcode.hpp"
 #include "support/synthetic.hpp"
 
 namespace scribble {
@@ -154,6 +156,52 @@ TEST(Write, GcodeCoordinatesAreMillimetresWithYUp) {
   EXPECT_NEAR(x, 10 * 2.0, 1e-3);
   EXPECT_EQ(ychar, 'Y');
   EXPECT_NEAR(y, (100 - 10) * 2.0, 1e-3);
+}
+
+// Dialects by name in any case, a suggestion for a near miss; the time estimate follows the
+// feeds and the dwells of the G-code in use.
+TEST(Write, GcodeDialectsAndTheirTimeEstimate) {
+  EXPECT_EQ(gcode_dialect("GRBL-Servo").pen_up, "M5");
+  EXPECT_TRUE(gcode_dialect("marlin").feed_on_travel);
+  EXPECT_FALSE(gcode_dialect("grbl-z").feed_on_travel);
+  EXPECT_NE(error_of([] { gcode_dialect("marlni"); }).find("did you mean 'marlin'"),
+            std::string::npos);
+  GcodeOptions g = gcode_dialect("grbl-servo");
+  g.feed = 600.0;
+  g.travel_feed = 6000.0;
+  PlotSpeeds base;
+  base.seconds_per_lift = 0.1;
+  const PlotSpeeds s = gcode_speeds(g, base);
+  EXPECT_DOUBLE_EQ(s.draw_mm_per_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.travel_mm_per_s, 100.0);
+  EXPECT_DOUBLE_EQ(s.seconds_per_lift, 0.1 + 2 * 0.15);
+  PlotStats st;
+  st.drawn_length = 1000, st.travel_length = 500, st.strokes = 10;
+  EXPECT_DOUBLE_EQ(plot_seconds(st, s), 100.0 + 5.0 + 10 * 0.4);
+}
+
+// Origin corners and mirroring move the same point to where the machine expects it.
+TEST(Write, GcodeOriginAndMirror) {
+  Drawing d;
+  d.width = 100, d.height = 50;
+  d.lines.push_back(Polyline{{{10, 5}, {20, 5}}, false});
+  auto first_move = [&](const WriteOptions& o) {
+    const std::string g = detail::encode_vector(d, Format::kGcode, o, "x.gcode");
+    double x = -1, y = -1;
+    std::sscanf(g.c_str() + g.find("G0 X"), "G0 X%lf Y%lf", &x, &y);
+    return Point{x, y};
+  };
+  WriteOptions o;
+  o.width_mm = 100.0;  // 1 mm per unit, a 100 x 50 mm page
+  const Point bl = first_move(o);
+  EXPECT_NEAR(bl.x, 10, 1e-9);
+  EXPECT_NEAR(bl.y, 45, 1e-9);
+  o.gcode.origin = Corner::kTopLeft;
+  EXPECT_NEAR(first_move(o).y, 5, 1e-9);
+  o.gcode.origin = Corner::kTopRight;
+  EXPECT_NEAR(first_move(o).x, 90, 1e-9);
+  o.gcode.mirror_x = true;  // flipped on the page, then measured from the right
+  EXPECT_NEAR(first_move(o).x, 10, 1e-9);
 }
 
 // HPGL: 40 plotter units per mm, y up; one PU (pen up) move to each stroke's start, then PD
