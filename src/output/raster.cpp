@@ -40,6 +40,7 @@
 #include <memory>
 #include <new>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -506,10 +507,37 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
   return out;
 }
 
+bool is_tap(const Polyline& l) {
+  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
+                                          [&](const Point& p) { return p == l.points[0]; });
+}
+
+// Pen taps (strokes that stay on one point) are filled as discs of the pen's width: Cairo's
+// round cap of a zero-length stroke is a coarser polygon (about 1 % less ink at 1-2 px).
+// Only when the drawing's dots, if any, have that same diameter.
+std::optional<Drawing> taps_as_dots(const Drawing& d) {
+  if (!d.dots.empty() && d.dot_diameter != d.line_width) return std::nullopt;
+  if (std::none_of(d.lines.begin(), d.lines.end(), is_tap)) return std::nullopt;
+  Drawing out = d;
+  out.lines.clear();
+  for (const Polyline& l : d.lines) {
+    if (is_tap(l)) {
+      out.dots.push_back(l.points[0]);
+    } else {
+      out.lines.push_back(l);
+    }
+  }
+  out.dot_diameter = d.line_width;
+  return out;
+}
+
 }  // namespace
 
 Coverage rasterize(const Drawing& drawing, const RasterOptions& options) {
   try {
+    if (const std::optional<Drawing> dots = taps_as_dots(drawing)) {
+      return rasterize_regions(*dots, options);
+    }
     return rasterize_regions(drawing, options);
   } catch (const std::bad_alloc&) {
     throw Error("raster", "out of memory");

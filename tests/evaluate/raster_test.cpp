@@ -182,4 +182,23 @@ TEST(Rasterize, GridSizeCoordinatesAndPensAreChecked) {
 }
 
 }  // namespace
+// A pen tap (a stroke that stays on its point) inks a disc of the pen's width, exactly as a dot
+// of that diameter does.
+TEST(Raster, PenTapsInkLikeDotsOfThePensWidth) {
+  Drawing dots, taps;
+  dots.width = taps.width = dots.height = taps.height = 200;
+  for (int k = 0; k < 400; ++k) {  // a 20 x 20 grid 9.5 apart, off the pixel grid: no overlaps
+    const Point p{5.0 + 9.5 * (k % 20) + 0.031 * k, 5.0 + 9.5 * (k / 20) + 0.017 * k};
+    dots.dots.push_back(p);
+    taps.lines.push_back(Polyline{{p, p}, false});
+  }
+  for (double d : {1.0, 1.7, 4.0}) {
+    dots.dot_diameter = d;
+    taps.line_width = d;
+    const double a = rasterize(dots).total(), b = rasterize(taps).total();
+    EXPECT_NEAR(b, a, 1e-6 * a) << d;
+    EXPECT_NEAR(a, 400 * 0.25 * 3.14159265 * d * d, 0.02 * a) << d;  // discs
+  }
+}
+
 }  // namespace scribble
