@@ -21,6 +21,9 @@ struct GcodeOptions {
   double dwell_s = 0.0;         // > 0: G4 after every pen move, so the pen settles
   bool dwell_in_ms = false;     // G4 P in milliseconds (Marlin) rather than seconds (GRBL)
   bool feed_on_travel = false;  // G0 carries F (Marlin honours it; GRBL ignores it)
+  // An M400 line before each pen command: Marlin runs M280 (servo) at once, before the moves
+  // still queued, and reads one command per line, so the wait cannot share the pen's line.
+  bool wait_before_pen = false;
   double feed = 1500.0;         // drawing, mm/min
   double travel_feed = 3000.0;  // pen up, mm/min (GRBL: its own rapid rate; the estimate's)
   Corner origin = Corner::kBottomLeft;

@@ -37,9 +37,9 @@ GcodeOptions marlin_z() {
 
 GcodeOptions marlin_servo() {
   GcodeOptions g = marlin_z();
-  // M400 first: Marlin runs M280 at once, not after the queued moves.
-  g.pen_up = "M400 M280 P0 S90";
-  g.pen_down = "M400 M280 P0 S30";
+  g.pen_up = "M280 P0 S90";
+  g.pen_down = "M280 P0 S30";
+  g.wait_before_pen = true;
   g.dwell_s = 0.15;
   return g;
 }
@@ -156,7 +156,8 @@ std::string encode_gcode(const Drawing& d, double mm_per_unit, const std::vector
     append_number(dwell, g.dwell_in_ms ? std::round(g.dwell_s * 1000.0) : g.dwell_s, 3);
     dwell += '\n';
   }
-  const std::string up = g.pen_up + "\n" + dwell, down = g.pen_down + "\n" + dwell;
+  const std::string wait = g.wait_before_pen ? "M400\n" : "";
+  const std::string up = wait + g.pen_up + "\n" + dwell, down = wait + g.pen_down + "\n" + dwell;
   std::string park = "G0 X0 Y0" + travel_f + "\n";
   if (g.park) {
     park = "G0 X";

@@ -213,7 +213,7 @@ TEST_F(PlotCliTest, GcodeDialectsStayOnThePage) {
        {Case{"", "G1 Z0 F600", "", false},
         Case{"--gcode-dialect grbl-servo", "M3 S1000", "G4 P0.15", false},
         Case{"--gcode-dialect marlin", "G1 Z0 F600", "", true},
-        Case{"--gcode-dialect marlin-servo --gcode-dwell 0.3", "M400 M280 P0 S30", "G4 P300", true},
+        Case{"--gcode-dialect marlin-servo --gcode-dwell 0.3", "M280 P0 S30", "G4 P300", true},
         Case{"--gcode-dialect grbl-z --gcode-origin top-right --gcode-mirror x", "G1 Z0 F600", "",
              false}}) {
     SCOPED_TRACE(c.flags);
@@ -224,8 +224,13 @@ TEST_F(PlotCliTest, GcodeDialectsStayOnThePage) {
     std::string line;
     int downs = 0, dwells = 0, pauses = 0;
     bool parked = false;
-    while (std::getline(in, line)) {
+    const bool marlin_servo = std::string(c.flags).find("marlin-servo") != std::string::npos;
+    for (std::string previous; std::getline(in, line); previous = line) {
       if (line == c.pen_down) ++downs;
+      // Marlin reads one command per line: the wait for the queued moves is a line of its own.
+      if (marlin_servo && line.rfind("M280", 0) == 0) {
+        EXPECT_EQ(previous, "M400");
+      }
       if (*c.dwell && line == c.dwell) ++dwells;
       if (line == "M0") {
         ++pauses;
