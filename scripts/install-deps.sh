@@ -1,23 +1,41 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages scribble needs, only those missing (fast when all are there).
 # Run as root (or with sudo available). Usage: scripts/install-deps.sh [--dev]
-#   --dev  also the tools .ci/run uses (clang-format, rsvg-convert, Ghostscript)
+#   --dev  also the tools .ci/run uses (clang-format, rsvg-convert, Ghostscript) and the
+#          plotter clients of tests/clients/: hp2xx, Node.js with npm (Debian's, unless a node
+#          and an npm are already on PATH), and the npm packages pinned in
+#          tests/clients/package-lock.json (npm ci, again only when they are not installed yet)
 set -euo pipefail
+cd "$(dirname "$0")/.."
+dev=false
+if [[ "${1:-}" == "--dev" ]]; then dev=true; fi
 packages=(build-essential cmake pkg-config libpng-dev libjpeg-dev libcairo2-dev libcgal-dev
           libeigen3-dev libcli11-dev libgtest-dev libbenchmark-dev)
-if [[ "${1:-}" == "--dev" ]]; then
-  packages+=(clang-format librsvg2-bin ghostscript)
+if $dev; then
+  packages+=(clang-format librsvg2-bin ghostscript hp2xx)
 fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]} == 0)); then
-  exit 0
+if $dev; then
+  command -v node >/dev/null || missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
 fi
-echo "install-deps: installing ${missing[*]}" >&2
 sudo_cmd=()
 if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if ((${#missing[@]} > 0)); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if $dev; then
+  # The client tests' npm packages, exactly as locked; a copy of the lock file marks them done.
+  clients=tests/clients
+  if ! cmp -s "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"; then
+    echo "install-deps: npm ci in $clients" >&2
+    (cd "$clients" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
+    cp "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"
+  fi
+fi
