@@ -44,3 +44,19 @@ foreach(dir ${stage_dirs})
   scribble_set_flags(${stage}_tests)
   gtest_discover_tests(${stage}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# tests/clients/*.test.js: real clients read scribble's files (hp2xx, the npm G-code interpreter
+# pinned in tests/clients/package-lock.json, rsvg-convert). Each skips (exit 77) when its client
+# is not installed; scripts/install-deps.sh --dev installs them all.
+find_program(SCRIBBLE_NODE NAMES node nodejs)
+foreach(client hp2xx gcode rsvg)
+  if(SCRIBBLE_NODE)
+    add_test(NAME clients.${client}
+             COMMAND ${SCRIBBLE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/clients/${client}.test.js
+                     $<TARGET_FILE:scribble_cli>)
+  else()
+    add_test(NAME clients.${client} COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
+  endif()
+  set_tests_properties(clients.${client} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                       LABELS clients)
+endforeach()
