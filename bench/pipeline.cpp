@@ -4,7 +4,8 @@
 // default), and 100,000 stipples. Per row: the point count, wall time split by stage (from the
 // progress callback: time after a stage reports 1.0 counts as "other": equal ink, calibration
 // checks, plot), renders done, peak RSS, ink ratio, and gamma and MAE at 2h from evaluate()
-// (gamma-encoded darkness, as everywhere in scribble). Rows can be picked by name.
+// (gamma-encoded darkness, as everywhere in scribble), and for one-stroke styles the tour's
+// proper self-crossings (there should be none). Rows can be picked by name.
 #include "scribble/pipeline.hpp"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "scribble/evaluate.hpp"
+#include "support/crossings.hpp"
 #include "support/images.hpp"
 #include "support/process.hpp"
 
@@ -89,10 +91,11 @@ void run(const Job& job) {
     so.progress = o.progress;
     const StippleResult s = stipple(darkness(image), so);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::printf("| %-24s | %4dx%-4d | %8zu | %7.1f | %7.1f | %6s | %6s | %3d | %7.0f | %18s |\n",
-                job.name.c_str(), image.width, image.height, s.points.size(), wall,
-                clock.of("stipple"), "-", "-", 1, bench::peak_rss_mb(bench::usage()),
-                ("Voronoi " + std::to_string(s.voronoi_spread).substr(0, 6)).c_str());
+    std::printf(
+        "| %-24s | %4dx%-4d | %8zu | %7.1f | %7.1f | %6s | %6s | %3d | %7.0f | %18s | %9s |\n",
+        job.name.c_str(), image.width, image.height, s.points.size(), wall, clock.of("stipple"),
+        "-", "-", 1, bench::peak_rss_mb(bench::usage()),
+        ("Voronoi " + std::to_string(s.voronoi_spread).substr(0, 6)).c_str(), "-");
     return;
   }
   const RenderResult r = render(image, o);
@@ -104,11 +107,15 @@ void run(const Job& job) {
   char tone[64];
   std::snprintf(tone, sizeof tone, "%.3f / %.3f / %.4f", r.ink.measured_ratio, t.per_sigma[1].gamma,
                 t.per_sigma[1].mae);
-  std::printf("| %-24s | %4dx%-4d | %8d | %7.1f | %7.1f | %6.1f | %6.1f | %3d | %7.0f | %18s |\n",
-              job.name.c_str(), image.width, image.height, r.count, wall, clock.of("stipple"),
-              clock.of("tour") + clock.of("connect"),
-              wall - clock.of("stipple") - clock.of("tour") - clock.of("connect"), clock.renders,
-              rss, tone);
+  const std::string crossings = style_info(o.connect.style).one_stroke
+                                    ? std::to_string(bench::count_crossings(r.drawing))
+                                    : "-";
+  std::printf(
+      "| %-24s | %4dx%-4d | %8d | %7.1f | %7.1f | %6.1f | %6.1f | %3d | %7.0f | %18s | %9s |\n",
+      job.name.c_str(), image.width, image.height, r.count, wall, clock.of("stipple"),
+      clock.of("tour") + clock.of("connect"),
+      wall - clock.of("stipple") - clock.of("tour") - clock.of("connect"), clock.renders, rss, tone,
+      crossings.c_str());
 }
 
 }  // namespace
@@ -141,8 +148,8 @@ int main(int argc, char** argv) {
   std::printf("bench_pipeline: render() with default settings unless stated; wall s by stage\n");
   std::printf(
       "| job | image | points | wall s | stipple s | tour s | other s | renders | peak RSS MB | "
-      "ink / gamma(2h) / MAE(2h) |\n");
-  std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
+      "ink / gamma(2h) / MAE(2h) | crossings |\n");
+  std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n");
   for (const Job& job : jobs) {
     const bool chosen = picked.empty()
                             ? (all || !job.heavy)
