@@ -45,6 +45,10 @@ Image load_input(const std::string& path, const GlobalOptions& global);
 // exceeds the budget.
 void check_memory(const GlobalOptions& global, int width, int height, double points);
 
+// Throws Error("memory", ...) naming --max-memory when `bytes` (what `job` needs, e.g. "this
+// 19867x28087 preview") exceed the budget.
+void check_bytes(const GlobalOptions& global, double bytes, const std::string& job);
+
 // Prints a one-line summary on stderr unless quiet.
 void summary(const GlobalOptions& global, const std::string& line);
 

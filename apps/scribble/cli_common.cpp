@@ -61,6 +61,18 @@ void check_memory(const GlobalOptions& global, int width, int height, double poi
   }
 }
 
+void check_bytes(const GlobalOptions& global, double bytes, const std::string& job) {
+  const double budget = parse_bytes(global.max_memory);
+  if (bytes > budget) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "%s needs about %.1f GiB, more than the %.1f GiB budget (raise it with "
+                  "--max-memory)",
+                  job.c_str(), bytes / 1073741824.0, budget / 1073741824.0);
+    throw Error("memory", why);
+  }
+}
+
 void summary(const GlobalOptions& global, const std::string& line) {
   if (!global.quiet) std::cerr << "scribble: " << printable(line) << '\n';
 }

@@ -69,8 +69,17 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
                   "draws in point-file units: it cannot be combined with --page or "
                   "--pen-width");
     }
+    if (!args->plot.pen_width.empty() && args->line_width >= 0.0) {
+      throw Error("--line-width", "cannot be combined with a pen width (the pen sets the width)");
+    }
+    if (appendix && !args->plot.layer_split.empty()) {
+      throw Error("--bbox",
+                  "draws in point-file units: it cannot be combined with "
+                  "--layer-split-length");
+    }
     WriteOptions wo = validated_write_options(args->plot);  // before any work
-    for (const std::string& w : plot_warnings(args->plot, format)) summary(global, w);
+    const bool dots = style_info(co.style).family == StyleFamily::kDots;
+    for (const std::string& w : plot_warnings(args->plot, format, dots)) summary(global, w);
     if (appendix) std::copy(args->bbox.begin(), args->bbox.end(), wo.bbox);
     wo.validate();
     PointSet set = read_points_file(args->input);
@@ -112,7 +121,9 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
         io.target_ink = set.image_ink;
         apply_equal_ink(d, io);
       } else {
-        d.line_width = 0.0;
+        // No ink to match: PostScript's thinnest line for the appendix EPS (as the paper's
+        // program draws), else one point-file unit (SVG draws nothing at width 0).
+        d.line_width = appendix ? 0.0 : 1.0;
         d.dot_diameter = 1.0;
       }
     }
@@ -128,7 +139,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
     }
     const std::string plot_line = appendix ? std::string()
                                            : write_plot(plot(d, plot_options(args->plot, format)),
-                                                        args->plot, args->output, format);
+                                                        args->plot, args->output, format, global);
     if (appendix) write_drawing(d, args->output, format, wo);
     char line[384];
     std::snprintf(line, sizeof line, "%s: %zu points (%zu outside the frame), %zu segments",

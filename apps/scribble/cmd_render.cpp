@@ -115,19 +115,16 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     ro.plot = plot_options(args->plot, format);
     ro.validate();
     validated_write_options(args->plot);
-    for (const std::string& w : plot_warnings(args->plot, format)) summary(global, w);
+    const bool dots = style_info(ro.connect.style).family == StyleFamily::kDots;
+    for (const std::string& w : plot_warnings(args->plot, format, dots)) summary(global, w);
     if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
       summary(global, "warning: --points is not used: --pen-width solves the point count");
-    }
-    if (ro.plot.dot_size_mm > 0 && style_info(ro.connect.style).family != StyleFamily::kDots) {
-      summary(global, "warning: --dot-size has no effect on a line style");
     }
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);
-    const std::string plot_line = write_plot(r.plot, args->plot, args->output, format);
+    const std::string plot_line = write_plot(r.plot, args->plot, args->output, format, global);
     char line[512];
-    const bool dots = r.drawing.lines.empty();
     const double mm = plot_mm_per_unit(image.width, image.height, ro.plot);
     std::snprintf(line, sizeof line,
                   "%s: %d points, %s, %s %s (%.3f px, nominal %.3f px), length %.0f px, "

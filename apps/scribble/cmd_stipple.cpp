@@ -78,7 +78,15 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     args->tone.validate();
     // "-" writes the point format to stdout (for piping into `scribble connect`).
     const std::string ext = args->output == "-" ? "txt" : extension_of(args->output);
-    if (ext != "txt" && ext != "tsp") format_for_path(args->output);  // fail before any work
+    if (ext != "txt" && ext != "tsp") {  // fail before any work
+      try {
+        format_for_path(args->output);
+      } catch (const Error&) {
+        throw Error(args->output,
+                    "unknown output format (use .txt or .tsp points, or .svg, "
+                    ".eps, .pdf or .png dots)");
+      }
+    }
 
     const Image image = load_input(args->input, global);
     const DensityMap original = darkness(image);

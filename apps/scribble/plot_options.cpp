@@ -1,5 +1,6 @@
 #include "plot_options.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "scribble/error.hpp"
@@ -29,12 +30,19 @@ Point parse_park(const std::string& text) {
     throw OptionError("gcode.park", "expected X,Y (mm), got '" + text + "'");
   }
   auto coordinate = [&](std::string s) {
-    const bool negative = !s.empty() && s[0] == '-';
+    const bool negative = !s.empty() && s[0] == '-';  // machine coordinates may be negative
     if (negative) s.erase(0, 1);
     const double mm = parse_length(s, "gcode.park").mm;
     return negative ? -mm : mm;
   };
   return {coordinate(text.substr(0, comma)), coordinate(text.substr(comma + 1))};
+}
+
+int parse_rotate(const std::string& text) {
+  for (int turn : {0, 90, 180, 270}) {
+    if (text == std::to_string(turn)) return turn;
+  }
+  throw OptionError("rotate", "must be 0, 90, 180 or 270 degrees, got '" + text + "'");
 }
 
 Corner parse_corner(const std::string& text) {
@@ -47,11 +55,21 @@ Corner parse_corner(const std::string& text) {
       "expected bottom-left, top-left, bottom-right or top-right, got '" + text + "'");
 }
 
-LengthUnit parse_unit(const std::string& text) {
+// SVG's own units: CSS has no metre.
+LengthUnit parse_svg_unit(const std::string& text) {
   for (const LengthUnitInfo& u : length_units()) {
-    if (text == u.name) return u.unit;
+    if (text == u.name && u.unit != LengthUnit::kM) return u.unit;
   }
-  throw OptionError("svg_unit", "expected mm, cm, m, in, pt or px, got '" + text + "'");
+  throw OptionError("svg_unit", "expected mm, cm, in, pt or px, got '" + text + "'");
+}
+
+// A length that must be positive when its flag is given (0 would silently mean "not set").
+double positive_length(const PlotArgs& a, const char* flag, const std::string& text,
+                       const std::string& field) {
+  if (text.empty() && !given(a, flag)) return 0.0;
+  const double mm = parse_length(text, field).mm;
+  if (!(mm > 0.0)) throw OptionError(field, "must be a positive length, got '" + text + "'");
+  return mm;
 }
 
 GcodeOptions gcode_options(const PlotArgs& a) {
@@ -129,10 +147,11 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
       ->group(group);
   PlotSpeeds& v = a.speeds;
   cmd.add_option("--speed", v.draw_mm_per_s,
-                 "Plot-time estimate: drawing speed mm/s (G-code: its feed)")
+                 "Plot-time estimate: drawing speed mm/s (not for G-code: its feeds are used)")
       ->capture_default_str()
       ->group(group);
-  cmd.add_option("--travel-speed", v.travel_mm_per_s, "Pen-up speed mm/s (G-code: its feed)")
+  cmd.add_option("--travel-speed", v.travel_mm_per_s,
+                 "Pen-up speed mm/s (not for G-code: its feeds are used)")
       ->capture_default_str()
       ->group(group);
   cmd.add_option("--pen-lift", v.seconds_per_lift, "Seconds per pen lift (G-code: plus dwells)")
@@ -161,7 +180,7 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
 }
 
 double pen_width_mm(const PlotArgs& a) {
-  return a.pen_width.empty() ? 0.0 : parse_length(a.pen_width, "pen_width_mm").mm;
+  return positive_length(a, "--pen-width", a.pen_width, "pen_width_mm");
 }
 
 PlotOptions plot_options(const PlotArgs& a, Format format) {
@@ -170,12 +189,12 @@ PlotOptions plot_options(const PlotArgs& a, Format format) {
     Page page = parse_page(a.page, a.landscape);
     page.margin_mm = parse_margins(a.margin);
     parse_align(a.align, page);
-    page.rotate = a.rotate;
+    page.rotate = parse_rotate(a.rotate);
     po.page = page;
   }
-  if (!a.width.empty()) po.width_mm = parse_length(a.width, "width_mm").mm;
+  po.width_mm = positive_length(a, "--width", a.width, "width_mm");
   po.pen_width_mm = pen_width_mm(a);
-  if (!a.dot_size.empty()) po.dot_size_mm = parse_length(a.dot_size, "dot_size_mm").mm;
+  po.dot_size_mm = positive_length(a, "--dot-size", a.dot_size, "dot_size_mm");
   po.optimize = !a.no_optimize;
   po.pen_dots = !a.circles;
   po.speeds = format == Format::kGcode ? gcode_speeds(gcode_options(a), a.speeds) : a.speeds;
@@ -187,12 +206,12 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   const PlotOptions po = plot_options(a, Format::kSvg);  // throws when invalid
   WriteOptions wo;
   wo.width_mm = po.width_mm;
-  if (!a.layer_split.empty()) {
-    wo.layer_split_length = parse_length(a.layer_split, "layer_split_length").mm;
-  }
-  wo.svg_unit = parse_unit(a.svg_unit);
-  if (!(a.dpi >= 0.0) || !(a.dpi <= limits::kMaxDpi)) {
-    throw OptionError("dpi", "must be a resolution in pixels per inch, up to " +
+  wo.layer_split_length =
+      positive_length(a, "--layer-split-length", a.layer_split, "layer_split_length");
+  wo.svg_unit = parse_svg_unit(a.svg_unit);
+  if (given(a, "--dpi") && !(a.dpi >= limits::kMinDpi && a.dpi <= limits::kMaxDpi)) {
+    throw OptionError("dpi", "must be a resolution in pixels per inch, " +
+                                 std::to_string(static_cast<int>(limits::kMinDpi)) + ".." +
                                  std::to_string(static_cast<int>(limits::kMaxDpi)));
   }
   wo.gcode = gcode_options(a);
@@ -200,7 +219,7 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   return wo;
 }
 
-std::vector<std::string> plot_warnings(const PlotArgs& a, Format format) {
+std::vector<std::string> plot_warnings(const PlotArgs& a, Format format, bool dots) {
   std::vector<std::string> out;
   auto unused = [&](const char* flag, const std::string& why) {
     if (given(a, flag)) out.push_back(std::string("warning: ") + flag + " " + why);
@@ -213,6 +232,10 @@ std::vector<std::string> plot_warnings(const PlotArgs& a, Format format) {
     unused("--width", "has no effect with --page (the page sets the size)");
   }
   if (a.pen_width.empty()) unused("--pen-circles", "has no effect without --pen-width");
+  if (!dots) {
+    unused("--dot-size", "has no effect on a line style");
+    unused("--pen-circles", "has no effect on a line style");
+  }
   if (format != Format::kGcode) {
     for (const char* f :
          {"--gcode-dialect", "--gcode-pen-up", "--gcode-pen-down", "--gcode-dwell", "--gcode-feed",
@@ -236,7 +259,7 @@ LengthUnit report_unit(const PlotArgs& a) {
 }
 
 std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string& path,
-                       Format format) {
+                       Format format, const GlobalOptions& global) {
   WriteOptions wo = validated_write_options(a);
   wo.width_mm = r.width_mm;
   wo.layer_split_length /= r.mm_per_unit;
@@ -244,10 +267,22 @@ std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string
   constexpr double kPagePreviewDpi = 150.0;
   const double dpi = a.dpi > 0 ? a.dpi : r.placement ? kPagePreviewDpi : 0.0;
   if (dpi > 0) wo.png_scale = dpi / 25.4 * r.mm_per_unit;
+  if (format == Format::kPng) {
+    // The coverage (a float per pixel), the grey image and its encoding.
+    constexpr double kBytesPerPixel = 6.0;
+    const double w = std::ceil(r.drawing.width * wo.png_scale);
+    const double h = std::ceil(r.drawing.height * wo.png_scale);
+    char job[96];
+    std::snprintf(job, sizeof job, "a %.0fx%.0f-pixel preview (--dpi)", w, h);
+    check_bytes(global, w * h * kBytesPerPixel, job);
+  }
   write_drawing(r.drawing, path, format, wo);
   const LengthUnit u = report_unit(a);
-  const double pen =
+  // The pen when one is given (its dots may be wider), else the drawing's own width.
+  const double pen_mm = pen_width_mm(a);
+  const double own =
       (r.drawing.lines.empty() ? r.drawing.dot_diameter : r.drawing.line_width) * r.mm_per_unit;
+  const double pen = pen_mm > 0 ? pen_mm : own;
   char line[512];
   std::snprintf(line, sizeof line,
                 "plot: %zu pen lifts (lower bound %zu; %zu before optimising), drawn %s, travel "

@@ -20,7 +20,7 @@ struct PlotArgs {
   bool landscape = false;
   std::string margin = "10mm";
   std::string align = "centre";
-  int rotate = 0;
+  std::string rotate = "0";
   std::string width;      // without a page: physical width (default 0.25 mm per pixel)
   std::string pen_width;  // a real pen; the point count is solved for equal ink
   std::string dot_size;   // dots with a pen: their diameter (default the pen's width)
@@ -47,8 +47,9 @@ double pen_width_mm(const PlotArgs& args);
 // options they give. Throws Error naming the flag.
 WriteOptions validated_write_options(const PlotArgs& args);
 
-// One line per flag that is given but has no effect, or is overridden (for `format`).
-std::vector<std::string> plot_warnings(const PlotArgs& args, Format format);
+// One line per flag that is given but has no effect, or is overridden (for `format`, and a
+// drawing of dots or of lines).
+std::vector<std::string> plot_warnings(const PlotArgs& args, Format format, bool dots);
 
 // The unit reports use: the page's, else --width's, else mm.
 LengthUnit report_unit(const PlotArgs& args);
@@ -56,6 +57,6 @@ LengthUnit report_unit(const PlotArgs& args);
 // Writes the plot stage's drawing and returns a one-line report of pen lifts, drawn and travel
 // length and plot time (the G-code's feeds when writing G-code).
 std::string write_plot(const PlotResult& plotted, const PlotArgs& args, const std::string& path,
-                       Format format);
+                       Format format, const GlobalOptions& global);
 
 }  // namespace scribble::cli

@@ -32,9 +32,10 @@ struct GcodeOptions {
   // Machine X, Y (mm) where the pen waits at a pen change (M0) and at the end; unset: (0, 0).
   std::optional<Point> park;
 
-  // Throws OptionError("gcode.<member>") unless feeds are in (0, limits::kMaxFeed], the dwell in
-  // [0, limits::kMaxDwellSeconds], the park position within limits::kMaxPhysicalMm, and each
-  // pen command one line of printable text.
+  // Throws OptionError("gcode.<member>") unless feeds are in [1, limits::kMaxFeed] mm/min, the
+  // dwell 0 or in [0.001, limits::kMaxDwellSeconds], the park position within
+  // limits::kMaxPhysicalMm, and each pen command one non-empty line of at most 64 printable
+  // ASCII characters with its ( ) comments closed.
   void validate() const;
 };
 

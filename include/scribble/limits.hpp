@@ -24,6 +24,7 @@ inline constexpr double kMaxPhysicalMm = 1e5;
 inline constexpr double kMaxFeed = 1e6;
 inline constexpr double kMaxDwellSeconds = 60.0;
 // PNG previews: pixels per inch (the raster itself is bounded by rasterize()).
+inline constexpr double kMinDpi = 10.0;
 inline constexpr double kMaxDpi = 4800.0;
 // Worker threads a stage may be asked for.
 inline constexpr int kMaxThreads = 256;

@@ -64,7 +64,8 @@ struct Page {
 
 // Page names: a0..a6, b4, b5, letter, legal, tabloid (= ledger), or "WxH" with a unit after
 // either number ("210x297mm", "11x17in", "30x20cm"; a bare number is mm), case-insensitive.
-// Landscape puts the longer side across. Throws OptionError("page", ...) otherwise.
+// Named pages are portrait and WxH is as given; landscape puts the longer side across.
+// Throws OptionError("page", ...) otherwise.
 Page parse_page(std::string_view name, bool landscape = false);
 // "10", "1cm" (all sides), "1cm 2cm" (top/bottom, left/right), "a b c" (top, sides, bottom) or
 // "top right bottom left", as CSS; separated by spaces or commas. Throws OptionError("margin_mm").

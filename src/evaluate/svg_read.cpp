@@ -355,7 +355,8 @@ class SvgReader {
       if (physical) {
         const double px =
             with_value(*aw, [](std::string_view t) { return detail::parse_length(t); });
-        if (px > 0.0 && std::isfinite(px)) mm_per_unit_ = px * 25.4 / 96.0 / w;
+        if (!(px > 0.0) || !std::isfinite(px)) fail(aw->at, "width must be a positive size");
+        mm_per_unit_ = px * 25.4 / 96.0 / w;
       }
     }
     base_.e = -x0;
@@ -380,6 +381,16 @@ class SvgReader {
     const bool offset = std::abs(v[3]) <= 1e9 && std::abs(v[4]) <= 1e9;
     const bool turn = v[5] == 0 || v[5] == 90 || v[5] == 180 || v[5] == 270;
     if (!sides || !scale || !offset || !turn) fail(a.at, "data-scribble-placement is out of range");
+    // The placed frame must lie on the page (within rounding) and not vanish on it.
+    const bool turned = p.rotate == 90 || p.rotate == 270;
+    const double w = p.scale * (turned ? p.source_height : p.source_width);
+    const double h = p.scale * (turned ? p.source_width : p.source_height);
+    const double slack = 1e-3 * std::max(out_.width, out_.height);
+    const bool inside = p.x >= -slack && p.y >= -slack && p.x + w <= out_.width + slack &&
+                        p.y + h <= out_.height + slack;
+    if (!inside || std::max(w / out_.width, h / out_.height) < 0.01) {
+      fail(a.at, "data-scribble-placement puts the image outside the page, or makes it vanish");
+    }
     placement_ = p;
   }
 

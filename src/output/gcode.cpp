@@ -44,12 +44,24 @@ GcodeOptions marlin_servo() {
   return g;
 }
 
-// One printable line: a pen command must not smuggle more commands into the file.
-bool one_printable_line(const std::string& s) {
-  return std::all_of(s.begin(), s.end(), [](char c) {
+// A pen command is one short line of printable ASCII with its comments closed: it must not
+// smuggle more commands into the file, overflow a controller's line buffer (GRBL's holds 80
+// characters) or comment out what follows.
+constexpr std::size_t kMaxPenCommand = 64;
+std::string pen_command_fault(const std::string& s) {
+  if (s.find_first_not_of(' ') == std::string::npos) return "must not be empty";
+  if (s.size() > kMaxPenCommand) return "must be at most 64 characters (a controller's line)";
+  const bool ascii = std::all_of(s.begin(), s.end(), [](char c) {
     const auto u = static_cast<unsigned char>(c);
-    return u >= 0x20 && u != 0x7f;
+    return u >= 0x20 && u < 0x7f;
   });
+  if (!ascii) return "must be one line of printable ASCII";
+  int depth = 0;
+  for (char c : s) {
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    if (depth < 0 || depth > 1) return "has unbalanced ( ) comments";
+  }
+  return depth == 0 ? "" : "has an unclosed ( comment";
 }
 
 const char* corner_name(Corner c) {
@@ -96,25 +108,25 @@ GcodeOptions gcode_dialect(std::string_view name) {
 
 void GcodeOptions::validate() const {
   const std::string feed_range =
-      "must be in (0, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
-  if (!(feed > 0.0) || !(feed <= limits::kMaxFeed)) throw OptionError("gcode.feed", feed_range);
-  if (!(travel_feed > 0.0) || !(travel_feed <= limits::kMaxFeed)) {
+      "must be in [1, " + std::to_string(static_cast<long>(limits::kMaxFeed)) + "] mm/min";
+  if (!(feed >= 1.0) || !(feed <= limits::kMaxFeed)) throw OptionError("gcode.feed", feed_range);
+  if (!(travel_feed >= 1.0) || !(travel_feed <= limits::kMaxFeed)) {
     throw OptionError("gcode.travel_feed", feed_range);
   }
-  if (!(dwell_s >= 0.0) || !(dwell_s <= limits::kMaxDwellSeconds)) {
+  if (!(dwell_s == 0.0 || (dwell_s >= 0.001 && dwell_s <= limits::kMaxDwellSeconds))) {
     throw OptionError("gcode.dwell_s",
-                      "must be a time in seconds, 0.." +
+                      "must be 0 or a time in seconds, 0.001.." +
                           std::to_string(static_cast<int>(limits::kMaxDwellSeconds)));
   }
-  if (!one_printable_line(pen_up)) {
-    throw OptionError("gcode.pen_up", "must be one line of printable text");
+  if (const std::string why = pen_command_fault(pen_up); !why.empty()) {
+    throw OptionError("gcode.pen_up", why);
   }
-  if (!one_printable_line(pen_down)) {
-    throw OptionError("gcode.pen_down", "must be one line of printable text");
+  if (const std::string why = pen_command_fault(pen_down); !why.empty()) {
+    throw OptionError("gcode.pen_down", why);
   }
   if (park && !(std::abs(park->x) <= limits::kMaxPhysicalMm &&
                 std::abs(park->y) <= limits::kMaxPhysicalMm)) {
-    throw OptionError("gcode.park", "must be a finite machine position in mm");
+    throw OptionError("gcode.park", "must be a machine position within +-100 m");
   }
 }
 
@@ -146,10 +158,10 @@ std::string encode_gcode(const Drawing& d, double mm_per_unit, const std::vector
   std::string travel_f;
   if (g.feed_on_travel) {
     travel_f = " F";
-    append_number(travel_f, g.travel_feed, 0);
+    append_number(travel_f, g.travel_feed, 3);
   }
   std::string feed = " F";
-  append_number(feed, g.feed, 0);
+  append_number(feed, g.feed, 3);
   std::string dwell;
   if (g.dwell_s > 0) {
     dwell = "G4 P";

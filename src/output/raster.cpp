@@ -422,8 +422,12 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
   const double w = options.width > 0 ? options.width : std::ceil(drawing.width * scale - 1e-9);
   const double h = options.height > 0 ? options.height : std::ceil(drawing.height * scale - 1e-9);
   if (!(w <= 32767) || !(h <= 1e7) || !(w * h <= 1e9)) {
-    throw Error("raster", "raster of " + std::to_string(w) + "x" + std::to_string(h) +
-                              " pixels is too large");
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "a raster of %.0fx%.0f pixels is too large (at most 32767 wide and 1e9 "
+                  "pixels; lower the resolution)",
+                  w, h);
+    throw Error("raster", why);
   }
   if (!(options.max_work >= 0.0)) throw Error("raster", "the work budget must be >= 0");
   Coverage out;

@@ -43,8 +43,15 @@ std::string page_names() {
 
 // "WxH", each number with an optional unit; a unit on the second side only applies to both.
 bool parse_sides(const std::string& s, Page& page) {
-  const auto x = s.find('x');
-  if (x == std::string::npos || s.find('x', x + 1) != std::string::npos) return false;
+  // The separating x is the one followed by a number ("800x600px" has another in "px").
+  std::size_t x = std::string::npos;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (s[i] == 'x' && (std::isdigit(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '.')) {
+      if (x != std::string::npos) return false;
+      x = i;
+    }
+  }
+  if (x == std::string::npos || x == 0) return false;
   std::string w = s.substr(0, x), h = s.substr(x + 1);
   const auto unit_start = [](const std::string& t) {
     return t.find_first_not_of("0123456789.+-e ");
@@ -106,21 +113,32 @@ Page parse_page(std::string_view name, bool landscape) {
     throw OptionError("page",
                       "sides must be positive and at most 100 m, got '" + std::string(name) + "'");
   }
-  if (landscape != (page.width_mm > page.height_mm)) std::swap(page.width_mm, page.height_mm);
+  // Named pages are portrait; WxH keeps the sides as given. Landscape: the longer side across.
+  if (landscape && page.width_mm < page.height_mm) std::swap(page.width_mm, page.height_mm);
   return page;
 }
 
 Margins parse_margins(std::string_view text) {
+  // Comma-separated pieces (none empty), each of one or more space-separated lengths.
   std::vector<double> v;
-  std::string item;
-  const std::string s = std::string(text) + " ";
-  for (char c : s) {
-    if (c == ' ' || c == ',' || c == '\t') {
-      if (!item.empty()) v.push_back(parse_length(item, "margin_mm").mm);
-      item.clear();
-    } else {
-      item += c;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string_view piece = text.substr(start, comma - start);
+    std::size_t items = 0;
+    for (std::size_t i = 0; i < piece.size();) {
+      const std::size_t b = piece.find_first_not_of(" \t", i);
+      if (b == std::string_view::npos) break;
+      const std::size_t e = std::min(piece.find_first_of(" \t", b), piece.size());
+      v.push_back(parse_length(piece.substr(b, e - b), "margin_mm").mm);
+      ++items;
+      i = e;
     }
+    if (items == 0 && (comma < text.size() || start > 0)) {
+      throw OptionError("margin_mm", "has an empty item: '" + std::string(text) + "'");
+    }
+    if (comma == text.size()) break;
+    start = comma + 1;
   }
   Margins m;
   switch (v.size()) {
@@ -146,23 +164,26 @@ Margins parse_margins(std::string_view text) {
 void parse_align(std::string_view text, Page& page) {
   const std::string s = lower(text);
   Align x = Align::kCentre, y = Align::kCentre;
-  bool ok = !s.empty();
+  bool ok = !s.empty(), set_x = false, set_y = false;
   std::string part;
   for (std::size_t i = 0; ok && i <= s.size(); ++i) {
     if (i < s.size() && s[i] != '-' && s[i] != ' ') {
       part += s[i];
       continue;
     }
-    if (part == "top")
-      y = Align::kStart;
-    else if (part == "bottom")
-      y = Align::kEnd;
-    else if (part == "left")
-      x = Align::kStart;
-    else if (part == "right")
-      x = Align::kEnd;
-    else if (part != "centre" && part != "center" && part != "middle")
+    const bool vertical = part == "top" || part == "bottom";
+    const bool horizontal = part == "left" || part == "right";
+    if (vertical) {
+      ok = !set_y;  // "top-bottom" contradicts itself
+      y = part == "top" ? Align::kStart : Align::kEnd;
+      set_y = true;
+    } else if (horizontal) {
+      ok = !set_x;
+      x = part == "left" ? Align::kStart : Align::kEnd;
+      set_x = true;
+    } else if (part != "centre" && part != "center" && part != "middle") {
       ok = false;
+    }
     part.clear();
   }
   if (!ok) {

@@ -22,20 +22,22 @@ Polyline pen_dot(const Point& c, double diameter, double pen_width) {
   }
   const double pitch = kSpiralPitch * pen_width;
   const double turns = reach / pitch;
-  // Angle steps whose chords cut at most `depth` inside the circle they follow, and at least
-  // 12 per turn: the spiral's turns overlap by a fifth of the pen, so they may cut 1/20 pen;
-  // the rim is the ink's edge, kept within 1 % of a pen of the dot's.
-  auto step_for = [&](double depth) {
+  // Angle steps whose chords cut at most `depth` pen widths inside a circle of radius r, and
+  // at least 12 per turn: the spiral's turns overlap by a fifth of the pen, so they may cut
+  // 1/20 pen (inner turns take longer chords); the rim is the ink's edge, kept within 1 % of a
+  // pen of the dot's.
+  auto step_for = [&](double depth, double r) {
     return std::min(2.0 * std::numbers::pi / 12.0,
-                    2.0 * std::acos(std::max(0.0, 1.0 - depth * pen_width / reach)));
+                    2.0 * std::acos(std::max(0.0, 1.0 - depth * pen_width / r)));
   };
-  const double spiral_step = step_for(0.05), rim_step = step_for(0.005);
   const double spiral_end = 2.0 * std::numbers::pi * turns;
   Polyline out;
-  for (double a = 0.0; a < spiral_end; a += spiral_step) {
+  for (double a = 0.0; a < spiral_end;) {
     const double r = reach * a / spiral_end;
     out.points.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+    a += step_for(0.05, std::max(r, 0.5 * pen_width));
   }
+  const double rim_step = step_for(0.005, reach);
   // One full turn at the reach closes the rim.
   const auto rim = static_cast<int>(std::ceil(2.0 * std::numbers::pi / rim_step));
   for (int k = 0; k <= rim; ++k) {

@@ -2,6 +2,7 @@
 // (its origin is where the pen starts and ends), statistics and the time estimate.
 #include "scribble/plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scribble/error.hpp"
@@ -75,6 +76,12 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
     r.mm_per_unit = plot_mm_per_unit(drawing.width, drawing.height, o);
   }
   if (o.pen_width_mm > 0.0) {
+    // As render() refuses it: a pen (or dot) that wide draws no picture.
+    const double widest = std::max(o.pen_width_mm, o.dot_size_mm) / r.mm_per_unit;
+    if (widest > std::max(r.drawing.width, r.drawing.height) / 4.0) {
+      throw OptionError(o.dot_size_mm > o.pen_width_mm ? "dot_size_mm" : "pen_width_mm",
+                        "is wider than a quarter of the drawing");
+    }
     if (r.drawing.lines.empty()) {
       r.drawing.dot_diameter = (o.dot_size_mm > 0 ? o.dot_size_mm : o.pen_width_mm) / r.mm_per_unit;
     } else {
@@ -90,6 +97,15 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
     r.after = r.before;
   }
   if (o.pen_width_mm > 0.0 && o.pen_dots && !r.drawing.dots.empty()) {
+    const double pen = o.pen_width_mm / r.mm_per_unit;
+    const double per_dot =
+        static_cast<double>(pen_dot(Point{}, r.drawing.dot_diameter, pen).points.size());
+    if (per_dot * static_cast<double>(r.drawing.dots.size()) >
+        static_cast<double>(limits::kMaxPoints)) {
+      throw OptionError("dot_size_mm",
+                        "drawing each dot as a spiral would take over 50 M vertices "
+                        "(use a smaller dot, a wider pen or --pen-circles)");
+    }
     r.drawing = dots_as_pen_strokes(r.drawing, o.pen_width_mm / r.mm_per_unit);
     r.after = in_mm(plot_stats(r.drawing), r.mm_per_unit);
   }

@@ -170,6 +170,11 @@ double travel_of(const Drawing& d) {
   return travel + distance(at, Point{0.0, 0.0});
 }
 
+bool is_tap(const Polyline& l) {
+  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
+                                          [&](const Point& p) { return p == l.points[0]; });
+}
+
 }  // namespace
 
 PlotStats plot_stats(const Drawing& d) {
@@ -190,8 +195,18 @@ PlotStats plot_stats(const Drawing& d) {
   st.strokes += d.dots.size();
   st.vertices += d.dots.size();
   st.travel_length = travel_of(d);
+  // Taps (pen dots: strokes that never leave their point) join no trail: one stroke each.
+  std::vector<Polyline> drawn;
+  std::size_t taps = 0;
+  for (const Polyline& l : d.lines) {
+    if (is_tap(l)) {
+      ++taps;
+    } else {
+      drawn.push_back(l);
+    }
+  }
   st.stroke_lower_bound =
-      detail::build_graph(detail::segments_of(d.lines)).trail_lower_bound() + d.dots.size();
+      detail::build_graph(detail::segments_of(drawn)).trail_lower_bound() + taps + d.dots.size();
   return st;
 }
 
@@ -221,11 +236,6 @@ Drawing optimize_drawn(const Drawing& d, const StrokeOptions& o) {
     if (no_worse(out)) return out;
   }
   return dots_done;
-}
-
-bool is_tap(const Polyline& l) {
-  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
-                                          [&](const Point& p) { return p == l.points[0]; });
 }
 
 }  // namespace

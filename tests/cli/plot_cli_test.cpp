@@ -84,7 +84,50 @@ TEST_F(PlotCliTest, BadLengthsAndPagesAreOneLineErrorsWithAHint) {
   scribble::test::expect_one_line_error(
       run("connect " + path("pts.txt") + " --gcode-dialect grbl-srvo -o " + path("x.gcode")),
       "did you mean 'grbl-servo'");
+  // Values that would silently mean something else, or write a file a machine misreads.
+  struct Bad {
+    const char* flags;
+    const char* needle;
+  };
+  for (const Bad& b :
+       {Bad{"--pen-width 0", "--pen-width"}, Bad{"--width 0mm", "--width"},
+        Bad{"--page a5 --svg-unit m", "--svg-unit"}, Bad{"--page a5 --margin '1,,2'", "--margin"},
+        Bad{"--page a5 --rotate 0x5a", "--rotate"}, Bad{"--page a5 --align top-bottom", "--align"},
+        Bad{"--page a5 --dpi 0.001", "--dpi"},
+        Bad{"--page a5 --pen-width 0.3 --line-width 2", "--line-width"},
+        Bad{"--page a5 --pen-width 100mm", "--pen-width"},
+        Bad{"--page a5 --gcode-pen-down ''", "--gcode-pen-down"},
+        Bad{"--page a5 --gcode-pen-down 'M3 (oops'", "--gcode-pen-down"},
+        Bad{"--page a5 --gcode-feed 0.4", "--gcode-feed"},
+        Bad{"--page a5 --gcode-dwell 0.0001", "--gcode-dwell"}}) {
+    SCOPED_TRACE(b.flags);
+    scribble::test::expect_one_line_error(
+        run("connect " + path("pts.txt") + " --style mst " + b.flags + " -o " + path("x.gcode")),
+        b.needle);
+  }
+  // A preview bigger than the memory budget is refused before it is drawn.
+  scribble::test::expect_one_line_error(run("--max-memory 50M connect " + path("pts.txt") +
+                                            " --page a4 --dpi 600 -o " + path("x.png")),
+                                        "--max-memory");
   EXPECT_FALSE(fs::exists(path("x.svg")));
+  EXPECT_FALSE(fs::exists(path("x.gcode")));
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+// A page plot whose recorded placement does not fit its page is refused, not measured as
+// a blank.
+TEST_F(PlotCliTest, PlacementsOffThePageAreRefused) {
+  ASSERT_EQ(run("connect " + path("pts.txt") + " --page a5 -o " + path("p.svg")).code, 0);
+  const std::string text = slurp_file(path("p.svg"));
+  const std::regex placement("data-scribble-placement=\"[^\"]*\"");
+  for (const char* bad : {"512 512 0.5 10 41 0", "512 512 0.25 200 41 0", "512 512 1e-6 10 41 0",
+                          "512 512 0.25 10 41 45"}) {
+    SCOPED_TRACE(bad);
+    std::ofstream(path("bad.svg")) << std::regex_replace(
+        text, placement, "data-scribble-placement=\"" + std::string(bad) + "\"");
+    scribble::test::expect_one_line_error(run("evaluate " + path("bad.svg")),
+                                          "data-scribble-placement");
+  }
 }
 
 // Stipples plotted with a pen: no <circle>, one tap per dot; dots wider than the pen are

@@ -108,8 +108,9 @@ TEST(PlotTest, PagesAndPlacement) {
   const Page land = parse_page("a4", true);
   EXPECT_DOUBLE_EQ(land.width_mm, 297);
   const Page custom = parse_page("100x50mm");
-  EXPECT_DOUBLE_EQ(custom.width_mm, 50);  // portrait unless --landscape
-  EXPECT_DOUBLE_EQ(custom.height_mm, 100);
+  EXPECT_DOUBLE_EQ(custom.width_mm, 100);  // as given
+  EXPECT_DOUBLE_EQ(custom.height_mm, 50);
+  EXPECT_DOUBLE_EQ(parse_page("50x100mm", true).width_mm, 100);  // landscape: longer across
   EXPECT_THROW(parse_page("a9"), Error);
   EXPECT_THROW(parse_page("10xq"), Error);
   Page tight = a4;
@@ -138,13 +139,14 @@ TEST(PlotTest, PageNamesAndUnits) {
        {Case{"a0", 841, 1189, LengthUnit::kMm}, Case{"A6", 105, 148, LengthUnit::kMm},
         Case{"a1", 594, 841, LengthUnit::kMm}, Case{"b5", 176, 250, LengthUnit::kMm},
         Case{"ledger", 279.4, 431.8, LengthUnit::kIn},
-        Case{"11x17in", 279.4, 431.8, LengthUnit::kIn}, Case{"30x20cm", 200, 300, LengthUnit::kCm},
+        Case{"11x17in", 279.4, 431.8, LengthUnit::kIn}, Case{"30x20cm", 300, 200, LengthUnit::kCm},
         Case{"8.5inx11in", 215.9, 279.4, LengthUnit::kIn},
-        Case{"200x100", 100, 200, LengthUnit::kMm}}) {
+        Case{"200x100", 200, 100, LengthUnit::kMm},
+        Case{"800x600px", 211.667, 158.75, LengthUnit::kPx}}) {
     SCOPED_TRACE(c.name);
     const Page p = parse_page(c.name);
-    EXPECT_NEAR(p.width_mm, c.w, 1e-9);
-    EXPECT_NEAR(p.height_mm, c.h, 1e-9);
+    EXPECT_NEAR(p.width_mm, c.w, 1e-3);
+    EXPECT_NEAR(p.height_mm, c.h, 1e-3);
     EXPECT_EQ(p.unit, c.unit);
   }
   for (const char* bad :
@@ -187,6 +189,9 @@ TEST(PlotTest, MarginsAlignmentAndRotation) {
   EXPECT_DOUBLE_EQ(m4.left, 4);
   EXPECT_DOUBLE_EQ(m4.bottom, 3);
   EXPECT_THROW(parse_margins("1 2 3 4 5"), OptionError);
+  for (const char* bad : {"1,,2", ",10", "10mm,", " , "})
+    EXPECT_THROW(parse_margins(bad), OptionError) << bad;
+  EXPECT_DOUBLE_EQ(parse_margins("1, 2").right, 2);
   EXPECT_THROW(parse_margins(""), OptionError);
 
   // A 200 x 100 frame on a 100 x 100 page with margins 10 / 20 / 30 / 0 (room 80 x 60).
@@ -204,6 +209,8 @@ TEST(PlotTest, MarginsAlignmentAndRotation) {
   EXPECT_DOUBLE_EQ(c.y, 10.0);
   EXPECT_EQ(page.align_x, Align::kCentre);
   EXPECT_THROW(parse_align("upper-left", page), OptionError);
+  EXPECT_THROW(parse_align("top-bottom", page), OptionError);
+  EXPECT_THROW(parse_align("left-right", page), OptionError);
 
   // Turned a quarter: the frame is 100 x 200 on the page; corners land where a clockwise
   // turn puts them, and to_source undoes it.
