@@ -44,6 +44,9 @@ Drawing place(const Drawing& source, const Placement& placement, double width, d
 // a drawing on a page measured against its source image.
 Drawing unplace(const Drawing& placed, const Placement& placement);
 
+// A pen tap: a stroke that never leaves its first point (how a pen draws a dot).
+bool is_tap(const Polyline& line);
+
 // Stroked length of one polyline (its closing segment included).
 double drawn_length(const Polyline& line);
 // Total stroked length (each segment once, closing segments included).

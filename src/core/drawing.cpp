@@ -1,5 +1,7 @@
 #include "scribble/drawing.hpp"
 
+#include <algorithm>
+
 namespace scribble {
 namespace {
 
@@ -67,6 +69,11 @@ Drawing place(const Drawing& d, const Placement& pl, double width, double height
 Drawing unplace(const Drawing& d, const Placement& pl) {
   return mapped(d, pl.source_width, pl.source_height, 1.0 / pl.scale,
                 [&](const Point& p) { return pl.to_source(p); });
+}
+
+bool is_tap(const Polyline& line) {
+  return !line.points.empty() && std::all_of(line.points.begin(), line.points.end(),
+                                             [&](const Point& p) { return p == line.points[0]; });
 }
 
 double drawn_length(const Polyline& line) {

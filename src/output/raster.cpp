@@ -511,11 +511,6 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
   return out;
 }
 
-bool is_tap(const Polyline& l) {
-  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
-                                          [&](const Point& p) { return p == l.points[0]; });
-}
-
 // Pen taps (strokes that stay on one point) are filled as discs of the pen's width: Cairo's
 // round cap of a zero-length stroke is a coarser polygon (about 1 % less ink at 1-2 px).
 // Only when the drawing's dots, if any, have that same diameter.

@@ -42,9 +42,7 @@ void append_path_data(std::string& s, const std::vector<Polyline>& lines, int de
     s += 'M';
     append_point(s, line.points[0], dec);
     // A tap (a pen dot): one point, or a stroke that never leaves its first point.
-    const bool tap = std::all_of(line.points.begin(), line.points.end(),
-                                 [&](const Point& p) { return p == line.points[0]; });
-    if (tap) {
+    if (is_tap(line)) {
       s += "h0";
       continue;
     }

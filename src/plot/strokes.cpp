@@ -170,11 +170,6 @@ double travel_of(const Drawing& d) {
   return travel + distance(at, Point{0.0, 0.0});
 }
 
-bool is_tap(const Polyline& l) {
-  return !l.points.empty() && std::all_of(l.points.begin(), l.points.end(),
-                                          [&](const Point& p) { return p == l.points[0]; });
-}
-
 }  // namespace
 
 PlotStats plot_stats(const Drawing& d) {
