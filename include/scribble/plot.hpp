@@ -34,7 +34,8 @@ struct StrokeOptions {
 // vertices of each component are paired in Morton order and joined by virtual edges, an Euler
 // circuit is found (Hierholzer), and cut at the virtual edges — so a component with 2k odd
 // vertices becomes exactly max(1, k) strokes. Then strokes are ordered greedily by nearest
-// free end, improved with 2-opt on the stroke sequence. Dots are ordered the same way.
+// free end, improved with 2-opt on the stroke sequence. Dots are ordered the same way, and so
+// are taps (is_tap: pen dots drawn as strokes), which join no trail and stay after the lines.
 // Never returns more strokes or more pen-up travel than `drawing` has: when the rebuilt strokes
 // would travel further, the given strokes are only reordered, or kept as they are.
 Drawing optimize_strokes(const Drawing& drawing, const StrokeOptions& options = {});
