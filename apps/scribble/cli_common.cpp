@@ -49,16 +49,9 @@ double parse_bytes(const std::string& text) {
 }  // namespace
 
 void check_memory(const GlobalOptions& global, int width, int height, double points) {
-  const double budget = parse_bytes(global.max_memory);
-  const double need = estimate_memory(width, height, points);
-  if (need > budget) {
-    char why[256];
-    std::snprintf(why, sizeof why,
-                  "this job needs about %.1f GiB (%dx%d pixels, %.0f points), more than the "
-                  "%.1f GiB budget (raise it with --max-memory)",
-                  need / 1073741824.0, width, height, points, budget / 1073741824.0);
-    throw Error("memory", why);
-  }
+  char job[128];
+  std::snprintf(job, sizeof job, "this job (%dx%d pixels, %.0f points)", width, height, points);
+  check_bytes(global, estimate_memory(width, height, points), job);
 }
 
 void check_bytes(const GlobalOptions& global, double bytes, const std::string& job) {

@@ -19,17 +19,10 @@ Point turn(const Point& p, double w, double h, int rotate) {
   }
 }
 
+// The inverse: the opposite turn of the turned frame (h x w after a quarter turn).
 Point unturn(const Point& q, double w, double h, int rotate) {
-  switch (rotate) {
-    case 90:
-      return {q.y, h - q.x};
-    case 180:
-      return {w - q.x, h - q.y};
-    case 270:
-      return {w - q.y, q.x};
-    default:
-      return q;
-  }
+  const bool quarter = rotate == 90 || rotate == 270;
+  return turn(q, quarter ? h : w, quarter ? w : h, (360 - rotate) % 360);
 }
 
 template <typename Map>

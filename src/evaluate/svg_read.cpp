@@ -84,6 +84,7 @@ class SvgReader {
   SvgReader(std::string_view text, const std::string& name) : text_(text), name_(name) {}
 
   double mm_per_unit() const { return mm_per_unit_; }
+  const std::optional<Placement>& placement() const { return placement_; }
   Drawing read() {
     try {
       scan();
@@ -361,11 +362,11 @@ class SvgReader {
     }
     base_.e = -x0;
     base_.f = -y0;
-    if (const Attribute* a = attribute("data-scribble-placement")) placement(*a);
+    if (const Attribute* a = attribute("data-scribble-placement")) read_placement(*a);
   }
 
   // Where the drawing's source frame lies on the page (written by scribble for page plots).
-  void placement(const Attribute& a) {
+  void read_placement(const Attribute& a) {
     const std::vector<double> v =
         with_value(a, [](std::string_view s) { return detail::parse_number_list(s, 6); });
     if (v.size() != 6) fail(a.at, "data-scribble-placement needs 6 numbers");
@@ -528,8 +529,6 @@ class SvgReader {
   std::optional<double> line_width_, dot_diameter_;
   Drawing out_;
   double mm_per_unit_ = 0.0;
-
- public:
   std::optional<Placement> placement_;
 };
 
@@ -541,7 +540,7 @@ SvgFile parse_svg_file(std::string_view text, const std::string& name) {
   SvgFile file;
   file.drawing = reader.read();
   file.mm_per_unit = reader.mm_per_unit();
-  file.placement = reader.placement_;
+  file.placement = reader.placement();
   return file;
 }
 

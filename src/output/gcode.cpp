@@ -145,15 +145,18 @@ std::string encode_gcode(const Drawing& d, double mm_per_unit, const std::vector
   const double page_w = d.width * mm_per_unit, page_h = d.height * mm_per_unit;
   const bool right = g.origin == Corner::kBottomRight || g.origin == Corner::kTopRight;
   const bool bottom = g.origin == Corner::kBottomLeft || g.origin == Corner::kBottomRight;
+  auto machine = [](double x, double y) {  // " X… Y…" in machine mm
+    std::string t = " X";
+    append_number(t, x, 3);
+    t += " Y";
+    append_number(t, y, 3);
+    return t;
+  };
   auto xy = [&](const Point& p) {
     double x = p.x * mm_per_unit, y = p.y * mm_per_unit;  // page mm, y down
     if (g.mirror_x) x = page_w - x;
     if (g.mirror_y) y = page_h - y;
-    std::string t = " X";
-    append_number(t, right ? page_w - x : x, 3);
-    t += " Y";
-    append_number(t, bottom ? page_h - y : y, 3);
-    return t;
+    return machine(right ? page_w - x : x, bottom ? page_h - y : y);
   };
   std::string travel_f;
   if (g.feed_on_travel) {
@@ -170,14 +173,8 @@ std::string encode_gcode(const Drawing& d, double mm_per_unit, const std::vector
   }
   const std::string wait = g.wait_before_pen ? "M400\n" : "";
   const std::string up = wait + g.pen_up + "\n" + dwell, down = wait + g.pen_down + "\n" + dwell;
-  std::string park = "G0 X0 Y0" + travel_f + "\n";
-  if (g.park) {
-    park = "G0 X";
-    append_number(park, g.park->x, 3);
-    park += " Y";
-    append_number(park, g.park->y, 3);
-    park += travel_f + "\n";
-  }
+  const Point rest = g.park.value_or(Point{0.0, 0.0});
+  const std::string park = "G0" + machine(rest.x, rest.y) + travel_f + "\n";
   std::string s = "; scribble G-code, mm, origin " + std::string(corner_name(g.origin)) + " of a ";
   append_number(s, page_w, 1);
   s += " x ";

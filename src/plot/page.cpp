@@ -96,12 +96,13 @@ void Page::validate() const {
 
 Page parse_page(std::string_view name, bool landscape) {
   Page page;
-  const std::string s = lower(name);
   bool found = false;
   for (const NamedPage& p : kPages) {
-    if (s == p.name) page.width_mm = p.w, page.height_mm = p.h, page.unit = p.unit, found = true;
+    if (same_name(name, p.name)) {
+      page.width_mm = p.w, page.height_mm = p.h, page.unit = p.unit, found = true;
+    }
   }
-  if (!found && !parse_sides(s, page)) {
+  if (!found && !parse_sides(lower(name), page)) {
     std::vector<std::string_view> names;
     for (const NamedPage& p : kPages) names.push_back(p.name);
     const std::string hint = did_you_mean(name, names);

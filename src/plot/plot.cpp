@@ -106,7 +106,7 @@ PlotResult plot(const Drawing& drawing, const PlotOptions& o) {
                         "drawing each dot as a spiral would take over 50 M vertices "
                         "(use a smaller dot, a wider pen or --pen-circles)");
     }
-    r.drawing = dots_as_pen_strokes(r.drawing, o.pen_width_mm / r.mm_per_unit);
+    r.drawing = dots_as_pen_strokes(r.drawing, pen);
     r.after = in_mm(plot_stats(r.drawing), r.mm_per_unit);
   }
   r.seconds = plot_seconds(r.after, o.speeds);

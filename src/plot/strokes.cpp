@@ -170,6 +170,16 @@ double travel_of(const Drawing& d) {
   return travel + distance(at, Point{0.0, 0.0});
 }
 
+// Taps (pen dots: strokes that never leave their point) join no trail.
+struct TapSplit {
+  std::vector<Polyline> drawn, taps;
+};
+TapSplit split_taps(const std::vector<Polyline>& lines) {
+  TapSplit out;
+  for (const Polyline& l : lines) (is_tap(l) ? out.taps : out.drawn).push_back(l);
+  return out;
+}
+
 }  // namespace
 
 PlotStats plot_stats(const Drawing& d) {
@@ -190,18 +200,11 @@ PlotStats plot_stats(const Drawing& d) {
   st.strokes += d.dots.size();
   st.vertices += d.dots.size();
   st.travel_length = travel_of(d);
-  // Taps (pen dots: strokes that never leave their point) join no trail: one stroke each.
-  std::vector<Polyline> drawn;
-  std::size_t taps = 0;
-  for (const Polyline& l : d.lines) {
-    if (is_tap(l)) {
-      ++taps;
-    } else {
-      drawn.push_back(l);
-    }
-  }
+  // A tap needs a stroke of its own.
+  const TapSplit split = split_taps(d.lines);
   st.stroke_lower_bound =
-      detail::build_graph(detail::segments_of(drawn)).trail_lower_bound() + taps + d.dots.size();
+      detail::build_graph(detail::segments_of(split.drawn)).trail_lower_bound() +
+      split.taps.size() + d.dots.size();
   return st;
 }
 
@@ -235,14 +238,13 @@ Drawing optimize_drawn(const Drawing& d, const StrokeOptions& o) {
 
 }  // namespace
 
-// Taps (pen dots drawn as strokes that never leave their point) join no trail: they keep their
-// own strokes and are ordered among themselves, after the other lines.
+// Taps keep their own strokes and are ordered among themselves, after the other lines.
 Drawing optimize_strokes(const Drawing& d, const StrokeOptions& o) {
-  Drawing drawn = d;
-  drawn.lines.clear();
-  std::vector<Polyline> taps;
-  for (const Polyline& l : d.lines) (is_tap(l) ? taps : drawn.lines).push_back(l);
+  TapSplit split = split_taps(d.lines);
+  std::vector<Polyline>& taps = split.taps;
   if (taps.empty()) return optimize_drawn(d, o);
+  Drawing drawn = d;
+  drawn.lines = std::move(split.drawn);
   Drawing out = optimize_drawn(drawn, o);
   const std::size_t first_tap = out.lines.size();
   out.lines.insert(out.lines.end(), taps.begin(), taps.end());

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "scribble/error.hpp"
+#include "scribble/names.hpp"
 
 namespace scribble {
 
@@ -42,16 +43,15 @@ Length parse_length(std::string_view text, const std::string& field) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end == s.data()) throw fail();
-  std::string unit(end, s.data() + s.size());
+  std::string_view unit(end, static_cast<std::size_t>(s.data() + s.size() - end));
   while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.front()))) {
-    unit.erase(unit.begin());
+    unit.remove_prefix(1);
   }
-  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   Length out;
   if (!unit.empty()) {
     bool known = false;
     for (const LengthUnitInfo& u : length_units()) {
-      if (unit == u.name) out.unit = u.unit, known = true;
+      if (same_name(unit, u.name)) out.unit = u.unit, known = true;
     }
     if (!known) throw fail();
   }
