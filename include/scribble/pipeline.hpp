@@ -44,6 +44,8 @@ struct CalibrationOptions {
   // (blurred at the point spacing), the tone curve inverted and the residual corrected
   // locally, and the image rendered again; the render closest to the photo is returned
   // (docs/pipeline.md). Each pass costs one more render; 0 is the paper's plain pipeline.
+  // With many points (coarse to fine) the passes run on a reduced problem and one more on a
+  // full-size preview, and the full-size render that follows is returned.
   int passes = 2;
   // With a pen (PlotOptions::pen_width_mm > 0) the point count is solved instead of given:
   // stipple.count is the first guess, and measured coverage(n) = sum(d) is solved by secant
@@ -73,9 +75,10 @@ struct RenderOptions {
   PlotOptions plot;
   CalibrationOptions calibration;
   // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N"
-  // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "tour final" for
-  // the kept render's tour), with Progress::job the whole job's fraction and Progress::points
-  // the render's count. With tsp, the renders that are only measured use tours without kicks.
+  // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "preview" for the
+  // full-size render that is only measured, "tour final" for the kept render's tour), with
+  // Progress::job the whole job's fraction and Progress::points the render's count. With tsp, the
+  // renders that are only measured use tours without kicks.
   ProgressCallback progress;
   // Checks every stage's options (OptionError naming the field, as each stage's validate()).
   void validate() const;

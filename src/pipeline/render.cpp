@@ -274,9 +274,14 @@ double connect_cost(const RenderOptions& o) {
   return o.connect.tour.max_kicks == 0 ? kQuickTourCost : kFullTourCost;
 }
 
+// A CCCVT costs about max_iterations + 10 power diagrams (stipple.hpp).
+double stipple_cost(const StippleOptions& o) {
+  return (o.max_iterations + 10.0) / (StippleOptions{}.max_iterations + 10.0);
+}
+
 double render_cost(const RenderOptions& o, double count) {
   const bool divided = style_info(o.connect.style).family == StyleFamily::kDensityDivision;
-  return count * ((divided ? 0.3 : 1.0) + connect_cost(o));
+  return count * ((divided ? 0.3 : stipple_cost(o.stipple)) + connect_cost(o));
 }
 
 // `options` resolved by render(): the style's pre-processing default, the ink target and the
@@ -421,12 +426,51 @@ RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::s
 
 // Coarse to fine: with many points, the pen solve and the calibration passes run on a reduced
 // problem of about kCoarsePoints points, and the full-size render follows once, with the count
-// scaled up and the corrections found there. The reduction keeps what the ink and the tone
+// scaled up and the corrections found there (refined on a preview first, full_size_render).
+// The reduction keeps what the ink and the tone
 // depend on: the pen in point spacings (n / k points and a pen sqrt(k) wider give lines and
 // dots the same ink: coverage ~ w sqrt(n) resp. n w^2), and the darkness itself.
 constexpr double kCoarsePoints = 10000.0;
 constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves too little
 constexpr int kFullPasses = 1;
+
+// The full-size pass measures a preview: a shorter CCCVT (8 Lloyd iterations instead of 20, no
+// Voronoi balancing, capacities to 1 %) with the count the coarse level solved, its line width
+// set for equal ink (its less settled points make a ~4 % longer tour, so the pen's width would
+// carry ~4 % more ink and bias the measured curve). On the A4 job (camera, 0.3 mm pen, 165,434
+// points) it costs ~45 % of a full stippling and measured gamma 1.007 / MAE(2h) 0.0111, against
+// 1.006 / 0.0112 with a full render (6 iterations: gamma 1.009).
+constexpr int kPreviewIterations = 8;
+constexpr double kPreviewCapacityTolerance = 1e-2;
+
+RenderOptions preview_of(const RenderOptions& o) {
+  RenderOptions p = o;
+  p.stipple.max_iterations = std::min(o.stipple.max_iterations, kPreviewIterations);
+  p.stipple.balance_passes = 0;
+  p.stipple.capacity_tolerance = std::max(o.stipple.capacity_tolerance, kPreviewCapacityTolerance);
+  p.ink.fixed_width = 0.0;
+  return p;
+}
+
+double full_size_cost(const RenderOptions& o, double count, int passes) {
+  return render_cost(o, count) + passes * render_cost(preview_of(o), count);
+}
+
+// The full-size renders of coarse to fine: with a pass, a preview measured against the photo
+// refines the local correction at the real point spacing, and the render that follows is kept.
+RenderResult full_size_render(Job& job, RenderOptions full, int passes, Calibration& cal) {
+  if (passes == 0) return calibrated_renders(job, full, 0, "", cal);
+  const DensityMap& dark = job.dark;
+  const bool pre = *full.preprocess;
+  RenderOptions preview = preview_of(full);
+  label_progress(preview, job, "preview", 1, 1);
+  const RenderResult first = render_once(
+      job, calibrated_density(dark, cal, pre, full.preprocessing), preview, full.stipple.count);
+  update_calibration(cal, check_tone(first, dark), dark,
+                     style_info(full.connect.style).ink_exponent);
+  label_progress(full, job, "", 1, 1);
+  return render_for_ink(job, calibrated_density(dark, cal, pre, full.preprocessing), full);
+}
 
 // Whether a quick tour differs from the one asked for.
 bool quick_tours(const RenderOptions& o) {
@@ -476,16 +520,15 @@ RenderResult best_render(Job& job, RenderOptions opts) {
   if (pen) coarse.ink.fixed_width *= std::sqrt(reduction);
   const int full_passes = std::min(passes, kFullPasses);
   job.progress.expect((passes + 1) * render_cost(opts, coarse.stipple.count) +
-                      (full_passes + 1) * render_cost(opts, n));
+                      full_size_cost(opts, n, full_passes));
   const RenderResult small = calibrated_renders(job, coarse, passes, "coarse", cal);
   RenderOptions full = opts;
   if (pen) {
     full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
     const double more = full.stipple.count - n;  // the plan counted n points
-    job.progress.expect((full_passes + 1) * render_cost(opts, more) + more * job.final_tour_cost);
+    job.progress.expect(full_size_cost(opts, more, full_passes) + more * job.final_tour_cost);
   }
-  // One pass at full size refines the local correction at the real point spacing.
-  return calibrated_renders(job, full, full_passes, "", cal);
+  return full_size_render(job, full, full_passes, cal);
 }
 
 // Renders that are only measured (the pen estimate, the pen solve's steps, the calibration
