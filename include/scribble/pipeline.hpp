@@ -76,7 +76,8 @@ struct RenderOptions {
   CalibrationOptions calibration;
   // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N"
   // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "preview" for the
-  // full-size render that is only measured, "tour final" for the kept render's tour), with
+  // full-size render that is only measured, "tour final" for the kept render's tour, and
+  // "stipple final" when coarse to fine stipples the kept render after its preview), with
   // Progress::job the whole job's fraction and Progress::points the render's count. With tsp, the
   // renders that are only measured use tours without kicks.
   ProgressCallback progress;

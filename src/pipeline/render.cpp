@@ -257,6 +257,10 @@ struct Job {
   const DensityMap& dark;
   detail::JobProgress progress;
   double final_tour_cost = 0.0;  // per point, of the tour that follows the renders (if any)
+  // The tour asked for, when the renders that are only measured use quick ones (else null);
+  // `toured` once the render kept already has it.
+  const TourOptions* final_tour = nullptr;
+  bool toured = false;
 };
 
 // Relative cost of one render's stages per point, for the job's progress: stippling 1; a tour
@@ -396,7 +400,9 @@ void label_progress(RenderOptions& o, Job& job, std::string_view scale, int k, i
 }
 
 // Renders with `passes` calibration passes, starting from `cal`, and returns the render closest
-// to the photo; `cal` is left at the corrections that made it.
+// to the photo; `cal` is left at the corrections that made it. (A pass that made the render
+// worse does not end the passes: on camera at 3000 points, rd-tree's second pass then recovers
+// from its first, gamma 1.040 instead of 0.875.)
 RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::string_view scale,
                                 Calibration& cal) {
   const DensityMap& dark = job.dark;
@@ -412,8 +418,8 @@ RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::s
   RenderResult best = r;
   Calibration best_cal = cal;
   double best_mae = check.mae();
-  opts.stipple.count = r.count;  // with a pen, the solved count is the next passes' first guess
   for (int k = 2; k <= renders; ++k) {
+    opts.stipple.count = r.count;  // with a pen, the last solved count is the next first guess
     update_calibration(cal, check, dark, ink_exponent);
     label_progress(opts, job, scale, k, renders);
     r = render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
@@ -458,17 +464,25 @@ double full_size_cost(const RenderOptions& o, double count, int passes) {
 
 // The full-size renders of coarse to fine: with a pass, a preview measured against the photo
 // refines the local correction at the real point spacing, and the render that follows is kept.
+// That one is final, so it gets the tour asked for at once (not a quick one, then the tour).
 RenderResult full_size_render(Job& job, RenderOptions full, int passes, Calibration& cal) {
-  if (passes == 0) return calibrated_renders(job, full, 0, "", cal);
   const DensityMap& dark = job.dark;
   const bool pre = *full.preprocess;
-  RenderOptions preview = preview_of(full);
-  label_progress(preview, job, "preview", 1, 1);
-  const RenderResult first = render_once(
-      job, calibrated_density(dark, cal, pre, full.preprocessing), preview, full.stipple.count);
-  update_calibration(cal, check_tone(first, dark), dark,
-                     style_info(full.connect.style).ink_exponent);
-  label_progress(full, job, "", 1, 1);
+  if (passes > 0) {
+    RenderOptions preview = preview_of(full);
+    label_progress(preview, job, "preview", 1, 1);
+    const RenderResult first = render_once(
+        job, calibrated_density(dark, cal, pre, full.preprocessing), preview, full.stipple.count);
+    update_calibration(cal, check_tone(first, dark), dark,
+                       style_info(full.connect.style).ink_exponent);
+  }
+  if (job.final_tour != nullptr) {
+    // The plan counted a quick tour here and the final tour after it.
+    job.progress.expect(-full.stipple.count * connect_cost(full));
+    full.connect.tour = *job.final_tour;
+    job.toured = true;
+  }
+  label_progress(full, job, job.toured ? "final" : "", 1, 1);
   return render_for_ink(job, calibrated_density(dark, cal, pre, full.preprocessing), full);
 }
 
@@ -534,14 +548,17 @@ RenderResult best_render(Job& job, RenderOptions opts) {
 // Renders that are only measured (the pen estimate, the pen solve's steps, the calibration
 // passes) draw the tour with its construction and first local search only: on camera at
 // 160,000 points the kicks shorten it by 0.4 % and move MAE(2h) by 1e-4, yet take ~4/5 of
-// the tour's time. The render kept is then toured with the options asked for.
+// the tour's time. The render kept is then toured with the options asked for (the full-size
+// render of coarse to fine is toured so at once).
 RenderResult measured_render(Job& job, const RenderOptions& opts) {
   const bool measured = opts.calibration.passes > 0 || opts.plot.pen_width_mm > 0.0;
   if (!measured || !quick_tours(opts)) return best_render(job, opts);
   RenderOptions quick = opts;
   quick.connect.tour.max_kicks = 0;
   job.final_tour_cost = connect_cost(opts);
-  return toured(job, best_render(job, quick), opts);
+  job.final_tour = &opts.connect.tour;
+  RenderResult r = best_render(job, quick);
+  return job.toured ? r : toured(job, std::move(r), opts);
 }
 
 }  // namespace

@@ -82,16 +82,20 @@ TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   o.plot.pen_width_mm = 0.22;  // 0.88 px dots at 0.25 mm per pixel: ~33,000 dots
   o.calibration.passes = 1;
   o.stipple.max_iterations = 8;
-  bool coarse = false;
+  bool coarse = false, preview = false;
   double job = 0.0, drop = 0.0;
   o.progress = [&](const Progress& p) {
     coarse = coarse || p.stage.find("coarse") != std::string_view::npos;
+    preview = preview || p.stage == "stipple preview";
     drop = std::max(drop, job - p.job);
     job = p.job;
     return true;
   };
   const RenderResult r = render(image, o);
   EXPECT_TRUE(coarse) << "no stage ran on the reduced problem";
+  EXPECT_TRUE(preview) << "the full-size pass measured no preview";
+  // The render returned is not the preview, which skips the Voronoi balancing (~5 % spread).
+  EXPECT_LT(r.stipples.voronoi_spread, 0.01);
   // The plan is corrected as the pen's count is found: the job's figure barely steps back.
   EXPECT_LT(drop, 0.05);
   EXPECT_NEAR(job, 1.0, 0.01);
@@ -128,6 +132,39 @@ TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
   TourOptions quick = o.connect.tour;
   quick.max_kicks = 0;
   EXPECT_LT(tour_length(points, full), tour_length(points, solve_tour(points, quick)));
+  EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
+}
+
+// Coarse to fine: the full-size render after the preview is toured as asked at once.
+TEST(RenderOptions, CoarseToFineTheKeptRenderGetsTheTourAskedFor) {
+  const Image image = test::ramp_image(200, 200, 0.1, 0.9);
+  RenderOptions o;
+  o.connect.style = Style::kTsp;
+  o.stipple.count = 30000;
+  o.stipple.max_iterations = 4;
+  o.calibration.passes = 1;
+  std::vector<std::string> stages;
+  double job = 0.0, drop = 0.0;
+  o.progress = [&](const Progress& p) {
+    if (stages.empty() || stages.back() != p.stage) stages.emplace_back(p.stage);
+    drop = std::max(drop, job - p.job);
+    job = p.job;
+    return true;
+  };
+  const RenderResult r = render(image, o);
+  const std::vector<std::string> tail(stages.end() - 4, stages.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"stipple preview", "tour preview", "stipple final",
+                                            "tour final"}));
+  EXPECT_LT(drop, 0.05);
+  EXPECT_NEAR(job, 1.0, 1e-9);
+  ASSERT_EQ(r.drawing.lines.size(), 1u);
+  const std::vector<Point>& drawn = r.drawing.lines[0].points;
+  const std::vector<int> full = solve_tour(r.stipples.points, o.connect.tour);
+  ASSERT_EQ(drawn.size(), full.size());
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    ASSERT_EQ(drawn[k].x, r.stipples.points[full[k]].x) << k;
+    ASSERT_EQ(drawn[k].y, r.stipples.points[full[k]].y) << k;
+  }
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
 }
 
