@@ -4,6 +4,7 @@
 
 #include "cli.hpp"
 #include "plot_options.hpp"
+#include "render_args.hpp"
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
@@ -51,10 +52,8 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble render photo.jpg -o a4.svg --page a4 --pen-width 0.3   # n solved for the pen\n"
       "  scribble render photo.jpg -o plot.gcode --page a3 --landscape --style rd-loop");
   struct Args {
-    std::string input, output, format, style = "tsp", method = "cccvt", contrast;
-    RenderOptions render;
-    bool preprocess = false, no_preprocess = false, no_compensate = false, evaluate = false;
-    PlotArgs plot;
+    std::string input, output, format;
+    RenderArgs drawing;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("INPUT", args->input, "Input image (PNG, JPEG, PNM); default: built-in sample");
@@ -64,66 +63,25 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--format", args->format,
                   "Output format instead of the extension's: svg, eps, pdf, png, hpgl, gcode "
                   "(for -o -, a device or a FIFO)");
-  cmd->add_option("--style", args->style, "Line style: " + style_list() + " (default tsp)");
-  cmd->add_option(
-      "-n,--points", args->render.stipple.count,
-      "Number of stipple points (default " + std::to_string(RenderOptions{}.stipple.count) + ")");
-  cmd->add_flag("--preprocess", args->preprocess, "Apply the paper's pre-processing");
-  cmd->add_flag("--no-preprocess", args->no_preprocess, "Skip the pre-processing");
-  add_preprocess_options(*cmd, args->render.preprocessing, args->contrast);
-  cmd->add_option("--method", args->method, "Stippling method: cccvt (default), wcvt, sample");
-  cmd->add_option("--iterations", args->render.stipple.max_iterations,
-                  "Stippling iterations limit (default " +
-                      std::to_string(StippleOptions{}.max_iterations) + ")");
-  add_seed_option(*cmd, args->render.stipple.seed, "Random seed (default 1)");
-  add_threads_option(*cmd, args->render.stipple.threads);
-  cmd->add_option("--kicks", args->render.connect.tour.max_kicks,
-                  "TSP: improvement kicks (default 2 per point; the tour then depends only on "
-                  "the input and seed)");
-  cmd->add_option("--time", args->render.connect.tour.time_limit,
-                  "TSP: cap on the tour's seconds (default 30)");
-  cmd->add_option("--line-width", args->render.ink.fixed_width,
-                  "Fix the line width (pixels) instead of equal ink; the ink ratio is reported");
-  cmd->add_flag("--no-compensate", args->no_compensate,
-                "Use the nominal width sum(d)/L without correcting for overlaps");
-  cmd->add_option("--calibrate", args->render.calibration.passes,
-                  "Tone calibration passes: measure the rendering against the input, correct "
-                  "the tone curve and the local error, render again (0..10, default 2; each "
-                  "costs a render; 0 = the paper's plain pipeline)");
-  cmd->add_flag("--evaluate", args->evaluate,
-                "Also measure the tone against the input (gamma, MAE, SSIM at 1x and 2x the "
-                "point spacing; see 'scribble evaluate')");
-  add_plot_options(*cmd, args->plot);
+  add_render_options(*cmd, args->drawing);
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     const auto start = std::chrono::steady_clock::now();
-    RenderOptions& ro = args->render;
-    if (args->preprocess && args->no_preprocess) {
-      throw Error("--preprocess", "cannot be combined with --no-preprocess");
-    }
-    if (args->preprocess) ro.preprocess = true;
-    if (args->no_preprocess) ro.preprocess = false;
-    ro.connect.style = parse_style(args->style);
-    ro.stipple.method = parse_stipple_method(args->method);
-    ro.preprocessing.contrast = parse_contrast(args->contrast);
-    ro.connect.tour.seed = ro.stipple.seed;
-    ro.ink.compensate = !args->no_compensate;
-    ro.progress = progress_bar(global);
+    const PlotArgs& plot = args->drawing.plot;
     const Format format = !args->format.empty() ? format_for_extension(args->format, "--format")
                           : args->output == "-" ? Format::kSvg
                                                 : format_for_path(args->output);  // fail early
-    ro.plot = plot_options(args->plot, format);
-    ro.validate();
-    validated_write_options(args->plot);
+    RenderOptions ro = render_options(args->drawing, format);
+    ro.progress = progress_bar(global);
     const bool dots = style_info(ro.connect.style).family == StyleFamily::kDots;
-    for (const std::string& w : plot_warnings(args->plot, format, dots)) summary(global, w);
+    for (const std::string& w : plot_warnings(plot, format, dots)) summary(global, w);
     if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
       summary(global, "warning: --points is not used: --pen-width solves the point count");
     }
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);
-    const std::string plot_line = write_plot(r.plot, args->plot, args->output, format, global);
+    const std::string plot_line = write_plot(r.plot, plot, args->output, format, global);
     char line[512];
     const double mm = plot_mm_per_unit(image.width, image.height, ro.plot);
     std::snprintf(line, sizeof line,
@@ -132,16 +90,14 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
                   std::string(style_name(ro.connect.style)).c_str(), r.count,
                   r.preprocessed ? "pre-processed" : "not pre-processed",
                   dots ? "dot diameter" : "line width",
-                  format_length(r.ink.width * mm, report_unit(args->plot)).c_str(), r.ink.width,
+                  format_length(r.ink.width * mm, report_unit(plot)).c_str(), r.ink.width,
                   r.ink.nominal_width, r.ink.length, r.ink.segments, r.ink.measured_ratio,
                   r.ink.nominal_ratio, seconds_since(start), args->output.c_str());
     summary(global, line);
     summary(global, plot_line);
     warn_if_degenerate(global, r, ro.ink.fixed_width > 0);
-    if (args->evaluate) {
-      EvalOptions eo;
-      eo.point_count = r.count;
-      const ToneReport t = scribble::evaluate(r.drawing, darkness(image), eo);
+    if (args->drawing.evaluate) {
+      const ToneReport t = evaluate_render(r, image);
       for (const SigmaReport& s : t.per_sigma) {
         std::snprintf(line, sizeof line,
                       "tone at sigma %.2f px: gamma %.3f, MAE %.4f, PSNR %.1f dB, SSIM %.4f, ink "
