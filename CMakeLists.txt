@@ -66,11 +66,32 @@ target_link_libraries(scribble INTERFACE scribble_core scribble_geometry scribbl
                       scribble_tsp scribble_connect scribble_output scribble_evaluate
                       scribble_rd scribble_plot scribble_pipeline)
 
+# The CLI's commands and its flags -> options mapping (apps/scribble/), shared with the studio.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/scribble/*.cpp)
-add_executable(scribble_cli ${app_srcs})
+list(REMOVE_ITEM app_srcs ${PROJECT_SOURCE_DIR}/apps/scribble/main.cpp)
+add_library(scribble_front STATIC ${app_srcs})
+target_include_directories(scribble_front PUBLIC ${PROJECT_SOURCE_DIR}/apps/scribble
+                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(scribble_front PUBLIC scribble CLI11::CLI11)
+scribble_set_flags(scribble_front)
+
+# scribble studio (apps/scribble/studio/): the local web app, its page embedded.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json 3 REQUIRED)
+embed_file(${PROJECT_SOURCE_DIR}/apps/scribble/studio/page.html
+           ${PROJECT_BINARY_DIR}/generated/studio_page.cpp kStudioPage)
+file(GLOB studio_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/scribble/studio/*.cpp)
+add_library(scribble_studio STATIC ${studio_srcs} ${PROJECT_BINARY_DIR}/generated/studio_page.cpp)
+target_include_directories(scribble_studio PUBLIC ${PROJECT_SOURCE_DIR}/apps/scribble/studio)
+target_link_libraries(scribble_studio PUBLIC scribble_front
+                      PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(scribble_studio PRIVATE SCRIBBLE_VERSION="${PROJECT_VERSION}")
+scribble_set_flags(scribble_studio)
+
+add_executable(scribble_cli ${PROJECT_SOURCE_DIR}/apps/scribble/main.cpp)
 set_target_properties(scribble_cli PROPERTIES OUTPUT_NAME scribble)
 target_compile_definitions(scribble_cli PRIVATE SCRIBBLE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(scribble_cli PRIVATE scribble CLI11::CLI11)
+target_link_libraries(scribble_cli PRIVATE scribble_front scribble_studio)
 target_include_directories(scribble_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 scribble_set_flags(scribble_cli)
 

@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages scribble needs, only those missing (fast when all are there).
 # Run as root (or with sudo available). Usage: scripts/install-deps.sh [--dev]
-#   --dev  also the tools .ci/run uses (clang-format, rsvg-convert, Ghostscript) and the
-#          plotter clients of tests/clients/: hp2xx, Node.js with npm (Debian's, unless a node
-#          and an npm are already on PATH), and the npm packages pinned in
-#          tests/clients/package-lock.json (npm ci, again only when they are not installed yet)
+#   --dev  also the tools .ci/run uses (clang-format, rsvg-convert, Ghostscript), the plotter
+#          clients of tests/clients/: hp2xx, Node.js with npm (Debian's, unless a node and an
+#          npm are already on PATH), and the npm packages pinned in tests/clients/ and
+#          tests/studio/ package-lock.json (npm ci, again only when they are not installed
+#          yet); and Debian's chromium, which the studio's browser test drives
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dev=false
 if [[ "${1:-}" == "--dev" ]]; then dev=true; fi
 packages=(build-essential cmake pkg-config libpng-dev libjpeg-dev libcairo2-dev libcgal-dev
           libeigen3-dev libcli11-dev libgtest-dev libbenchmark-dev)
+packages+=(libcpp-httplib-dev nlohmann-json3-dev)  # scribble studio
 if $dev; then
   packages+=(clang-format librsvg2-bin ghostscript hp2xx)
+  packages+=(chromium)  # the studio's browser test (tests/studio/browser.test.js)
 fi
 missing=()
 for p in "${packages[@]}"; do
@@ -31,11 +34,13 @@ if ((${#missing[@]} > 0)); then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 if $dev; then
-  # The client tests' npm packages, exactly as locked; a copy of the lock file marks them done.
-  clients=tests/clients
-  if ! cmp -s "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"; then
-    echo "install-deps: npm ci in $clients" >&2
-    (cd "$clients" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
-    cp "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"
-  fi
+  # The client and studio tests' npm packages, exactly as locked; a copy of the lock file
+  # marks them done.
+  for clients in tests/clients tests/studio; do
+    if ! cmp -s "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"; then
+      echo "install-deps: npm ci in $clients" >&2
+      (cd "$clients" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
+      cp "$clients/package-lock.json" "$clients/node_modules/.scribble-installed-lock"
+    fi
+  done
 fi

@@ -38,6 +38,10 @@ foreach(dir ${stage_dirs})
   if(stage STREQUAL "stipple")  # the multigrid solver's tests build their own matrices
     target_link_libraries(${stage}_tests PRIVATE Eigen3::Eigen)
   endif()
+  if(stage STREQUAL "studio")  # a cpp-httplib client against the studio's server
+    target_link_libraries(${stage}_tests PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+    target_compile_definitions(${stage}_tests PRIVATE SCRIBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
   if(stage STREQUAL "core" OR stage STREQUAL "cli")  # encode their own PNG/JPEG test files
     target_link_libraries(${stage}_tests PRIVATE scribble_test_encode)
   endif()

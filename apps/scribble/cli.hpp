@@ -32,6 +32,7 @@ Runner add_tsp_command(CLI::App& app, const GlobalOptions& global);
 Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global);
 Runner add_chart_command(CLI::App& app, const GlobalOptions& global);
 Runner add_stats_command(CLI::App& app, const GlobalOptions& global);
+Runner add_studio_command(CLI::App& app, const GlobalOptions& global);  // studio/cmd_studio.cpp
 
 // --contrast and --exponent on `cmd` (shared by every command that pre-processes).
 void add_preprocess_options(CLI::App& cmd, PreprocessOptions& tone, std::string& contrast_text);
@@ -40,6 +41,9 @@ double parse_contrast(const std::string& text);
 
 // Loads INPUT, or the built-in sample image when `path` is empty.
 Image load_input(const std::string& path, const GlobalOptions& global);
+
+// "16G", "512M", "2048K" (also KiB, MiB, GiB) or plain bytes; throws Error(flag, ...) otherwise.
+double parse_bytes(const std::string& text, const std::string& flag);
 
 // Throws Error("memory", ...) naming --max-memory when estimate_memory(width, height, points)
 // exceeds the budget.

@@ -24,10 +24,7 @@ Image load_input(const std::string& path, const GlobalOptions& global) {
   return path.empty() ? sample_image(options) : load_image(path, options);
 }
 
-namespace {
-
-// "16G", "512M", "2048K" or plain bytes.
-double parse_bytes(const std::string& text) {
+double parse_bytes(const std::string& text, const std::string& flag) {
   std::size_t used = 0;
   double v = -1.0;
   try {
@@ -41,12 +38,10 @@ double parse_bytes(const std::string& text) {
                        : unit == "G" || unit == "GiB" ? 1073741824.0
                                                       : -1.0;
   if (!(v > 0) || scale < 0 || !std::isfinite(v)) {
-    throw Error("--max-memory", "expected a size such as 8G or 512M, got '" + text + "'");
+    throw Error(flag, "expected a size such as 8G or 512M, got '" + text + "'");
   }
   return v * scale;
 }
-
-}  // namespace
 
 void check_memory(const GlobalOptions& global, int width, int height, double points) {
   char job[128];
@@ -55,7 +50,7 @@ void check_memory(const GlobalOptions& global, int width, int height, double poi
 }
 
 void check_bytes(const GlobalOptions& global, double bytes, const std::string& job) {
-  const double budget = parse_bytes(global.max_memory);
+  const double budget = parse_bytes(global.max_memory, "--max-memory");
   if (bytes > budget) {
     char why[256];
     std::snprintf(why, sizeof why,

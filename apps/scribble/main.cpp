@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
       add_preprocess_command(app, global), add_stipple_command(app, global),
       add_connect_command(app, global),    add_render_command(app, global),
       add_tsp_command(app, global),        add_evaluate_command(app, global),
-      add_chart_command(app, global),      add_stats_command(app, global)};
+      add_chart_command(app, global),      add_stats_command(app, global),
+      add_studio_command(app, global)};
   // Global flags are accepted after the subcommand too.
   for (auto* sub : app.get_subcommands({})) sub->fallthrough();
 
