@@ -64,3 +64,16 @@ foreach(client hp2xx gcode rsvg)
   set_tests_properties(clients.${client} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                        LABELS clients)
 endforeach()
+
+# tests/studio/browser.test.js: the studio end to end in Debian's chromium, driven by the
+# playwright-core pinned in tests/studio/package-lock.json; screenshots in studio-artifacts/.
+# Skips (exit 77) without node, chromium or playwright-core; scripts/install-deps.sh --dev
+# installs them.
+if(SCRIBBLE_NODE)
+  add_test(NAME studio.browser
+           COMMAND ${SCRIBBLE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio/browser.test.js
+                   $<TARGET_FILE:scribble_cli> ${PROJECT_BINARY_DIR}/studio-artifacts)
+else()
+  add_test(NAME studio.browser COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
+endif()
+set_tests_properties(studio.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS studio)

@@ -160,6 +160,7 @@ Work render_work(std::shared_ptr<JobInput> in) {
         {"seconds", cli::seconds_since(start)},
     };
     out->report = report.dump();
+    out->stem = "scribble-" + std::string(style_name(ro.connect.style));
     return out;
   };
 }

@@ -19,6 +19,7 @@ namespace scribble::studio {
 struct Outcome {
   std::string dir;
   std::string report;  // JSON, see docs/studio.md
+  std::string stem;    // of the downloads' names: "scribble-tsp"
   Outcome() = default;
   Outcome(const Outcome&) = delete;
   Outcome& operator=(const Outcome&) = delete;

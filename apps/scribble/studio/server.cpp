@@ -269,7 +269,7 @@ struct Studio::Impl {
     bytes << in.rdbuf();
     if (!in) return refuse(res, 500, "result file missing");
     if (f->download) {
-      res.set_header("Content-Disposition", "attachment; filename=\"scribble-" + id + "." +
+      res.set_header("Content-Disposition", "attachment; filename=\"" + s->outcome->stem + "." +
                                                 std::string(f->name.substr(f->name.find('.') + 1)) +
                                                 "\"");
     }
