@@ -44,7 +44,7 @@ Runner add_studio_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     studio::StudioOptions options;
     bool open = false;
-    std::string max_upload = "64M";
+    std::string max_upload;  // empty: StudioOptions' default
     int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   };
   auto args = std::make_shared<Args>();
@@ -55,14 +55,18 @@ Runner add_studio_command(CLI::App& app, const GlobalOptions& global) {
                   "on the network can then use it)");
   cmd->add_flag("--open", args->open, "Open the page in the desktop's browser");
   cmd->add_option("--max-upload", args->max_upload,
-                  "Refuse uploads larger than this (default 64M; K, M, G suffixes)");
+                  "Refuse uploads larger than this (default " +
+                      std::to_string(studio::StudioOptions{}.max_upload >> 20) +
+                      "M; K, M, G suffixes)");
   cmd->add_option("--workers", args->workers,
                   "Jobs rendering at once (default one per core; more wait in a queue)")
       ->check(CLI::Range(1, 256));
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     studio::StudioOptions o = args->options;
-    o.max_upload = static_cast<std::size_t>(parse_bytes(args->max_upload, "--max-upload"));
+    if (!args->max_upload.empty()) {
+      o.max_upload = static_cast<std::size_t>(parse_bytes(args->max_upload, "--max-upload"));
+    }
     o.queue.workers = args->workers;
     o.global = global;
     studio::Studio server(o);
