@@ -257,6 +257,27 @@ TEST_F(StudioTest, ABoundedQueueRefusesMore) {
   for (const std::string& id : ids) client_->Delete("/api/jobs/" + id);
 }
 
+TEST(StudioLimitsTest, APhotoOverThePixelLimitIs400WithTheReason) {
+  StudioOptions o;
+  o.port = 0;
+  o.global.max_pixels = 10000;  // camera.png has 512 x 512
+  Studio studio(o);
+  const int port = studio.bind();
+  std::thread server([&] { studio.run(); });
+  while (!studio.running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  httplib::Client client("127.0.0.1", port);
+  const std::string photo = read_file(std::string(SCRIBBLE_SOURCE_DIR) + "/data/camera.png");
+  const auto r = client.Post(
+      "/api/jobs", httplib::MultipartFormDataItems{{"options", "{}", "", "application/json"},
+                                                   {"image", photo, "camera.png", "image/png"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  EXPECT_NE(json::parse(r->body).at("error").get<std::string>().find("pixels"), std::string::npos)
+      << r->body;
+  studio.stop();
+  server.join();
+}
+
 // The queue itself, with work that runs until it is cancelled.
 Work endless(std::atomic<int>& started) {
   return [&started](const ProgressCallback& progress) -> std::shared_ptr<const Outcome> {
