@@ -98,6 +98,8 @@ async function main() {
     await page.fill('#split', '40');
     await page.dispatchEvent('#split', 'input');
     await shot(page, 'render-split');
+    await page.click('#modes button[data-mode=over]');
+    await shot(page, 'render-over-photo');
     await page.click('#modes button[data-mode=drawing]');
 
     // Download the SVG.
