@@ -118,6 +118,9 @@ TEST_F(StudioTest, RefusesAForeignHostOrOrigin) {
   const auto wrong_port = client_->Get("/", {{"Host", "127.0.0.1:1"}});
   ASSERT_TRUE(wrong_port);
   EXPECT_EQ(wrong_port->status, 403);
+  const auto no_port = client_->Get("/", {{"Host", "127.0.0.1"}});  // that is port 80
+  ASSERT_TRUE(no_port);
+  EXPECT_EQ(no_port->status, 403);
   const auto origin = client_->Get("/api/info", {{"Origin", "http://attacker.example"}});
   ASSERT_TRUE(origin);
   EXPECT_EQ(origin->status, 403);

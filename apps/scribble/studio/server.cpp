@@ -4,15 +4,12 @@
 // rebinding cannot reach the API); request bodies are bounded (413); a job's options go through
 // the CLI's parser and its image through the library's decoder with the pixel limit.
 #include <httplib.h>
-#include <unistd.h>
+#include <stdlib.h>  // mkdtemp
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "render_job.hpp"
 #include "request.hpp"
@@ -50,10 +47,11 @@ std::string mib(std::size_t bytes) {
   return s.str();
 }
 
-// "name:port" -> name (brackets kept for IPv6) and port; port -1 when absent or not a number.
+// "name:port" -> name (brackets kept for IPv6) and port; 80 when absent (browsers leave out
+// the default port), -1 when not a number.
 std::pair<std::string, int> split_host(const std::string& host) {
   const auto colon = host.rfind(':');
-  if (colon == std::string::npos || host.find(']', colon) != std::string::npos) return {host, -1};
+  if (colon == std::string::npos || host.find(']', colon) != std::string::npos) return {host, 80};
   const std::string port = host.substr(colon + 1);
   if (port.empty() || port.size() > 5 ||
       port.find_first_not_of("0123456789") != std::string::npos) {
