@@ -101,6 +101,7 @@ TEST_F(StudioTest, ServesThePageAndItsFacts) {
   const json j = json::parse(info->body);
   EXPECT_EQ(j.at("workers"), 2);
   EXPECT_EQ(j.at("styles").at(1).at("name"), "tsp");
+  EXPECT_EQ(j.at("downloads").size(), 5u);
   const auto sample = client_->Get("/api/sample.png");
   ASSERT_TRUE(sample);
   EXPECT_EQ(sample->body.substr(1, 3), "PNG");

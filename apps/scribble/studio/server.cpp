@@ -168,9 +168,14 @@ struct Studio::Impl {
                           {"dots", s.family == StyleFamily::kDots},
                           {"preprocess", s.preprocess}});
       }
+      nlohmann::json downloads = nlohmann::json::array();
+      for (const ResultFile& f : result_files()) {
+        if (f.download) downloads.push_back(f.name);
+      }
       reply(res, 200,
             {{"version", SCRIBBLE_VERSION},
              {"styles", styles},
+             {"downloads", downloads},
              {"defaults",
               {{"points", RenderOptions{}.stipple.count},
                {"calibrate", CalibrationOptions{}.passes}}},
