@@ -260,13 +260,7 @@ LengthUnit report_unit(const PlotArgs& a) {
 
 std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string& path,
                        Format format, const GlobalOptions& global) {
-  WriteOptions wo = validated_write_options(a);
-  wo.width_mm = r.width_mm;
-  wo.layer_split_length /= r.mm_per_unit;
-  wo.placement = r.placement;
-  constexpr double kPagePreviewDpi = 150.0;
-  const double dpi = a.dpi > 0 ? a.dpi : r.placement ? kPagePreviewDpi : 0.0;
-  if (dpi > 0) wo.png_scale = dpi / 25.4 * r.mm_per_unit;
+  const WriteOptions wo = plot_write_options(r, validated_write_options(a), a.dpi);
   if (format == Format::kPng) {
     // The coverage (a float per pixel), the grey image and its encoding.
     constexpr double kBytesPerPixel = 6.0;

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ struct LoadOptions {
 Image load_image(const std::string& path, const LoadOptions& options = {});
 Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name,
                    const LoadOptions& options = {});
+
+// An image from samples in memory (numpy arrays, generated images): row-major, `channels` per
+// pixel (1 grey, 2 grey + alpha, 3 RGB, 4 RGBA), each in [0, 1] (clamped), converted as
+// load_image converts decoded pixels (alpha composited on white, Rec. 601 luma). Throws
+// Error(name, ...) when samples.size() != width * height * channels, for 0 or more than 4
+// channels, a non-finite sample, or a size load_image would refuse.
+Image image_from_samples(std::span<const float> samples, int width, int height, int channels,
+                         const std::string& name = "image", const LoadOptions& options = {});
 
 // The built-in sample photograph (camera.png, CC0, see data/LICENSES.md).
 Image sample_image(const LoadOptions& options = {});

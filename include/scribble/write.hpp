@@ -8,6 +8,7 @@
 
 #include "scribble/drawing.hpp"
 #include "scribble/gcode.hpp"
+#include "scribble/plot.hpp"
 #include "scribble/units.hpp"
 
 namespace scribble {
@@ -61,5 +62,16 @@ void write_drawing(const Drawing& drawing, const std::string& path, Format forma
 // Same, format from the extension.
 void write_drawing(const Drawing& drawing, const std::string& path,
                    const WriteOptions& options = {});
+
+// The bytes write_drawing writes for a vector format (SVG, EPS, PDF, HPGL, G-code) in memory,
+// after the same checks. Throws Error("png", ...) for PNG.
+std::string encode_drawing(const Drawing& drawing, Format format, const WriteOptions& options = {});
+
+// `options` completed for writing the plot stage's result: its physical width and placement,
+// layer_split_length converted from mm to the plotted drawing's units, and for PNG `dpi`
+// pixels per inch (0: 150 on a page, else one pixel per drawing unit; otherwise
+// OptionError("dpi") outside limits::kMinDpi..kMaxDpi). How every front end writes what
+// plot() returns.
+WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions options, double dpi = 0.0);
 
 }  // namespace scribble

@@ -13,6 +13,11 @@ namespace scribble::detail {
 void check_image_size(std::uint64_t width, std::uint64_t height, const std::string& name,
                       const LoadOptions& options);
 
+// Rec. 601 luma of gamma-encoded R, G, B: every decoder's colour to grey.
+inline double rec601_luma(double r, double g, double b) {
+  return 0.299 * r + 0.587 * g + 0.114 * b;
+}
+
 // Composites 8-bit RGBA on white and converts to Rec. 601 luma in [0, 1].
 Image rgba_to_image(const std::uint8_t* rgba, int width, int height);
 

@@ -1,5 +1,6 @@
 // load_image(): reads the file, picks the decoder by magic bytes, guards the size.
 #include <algorithm>
+#include <cmath>
 
 #include "core/image_decode.hpp"
 #include "core/output_file.hpp"
@@ -30,7 +31,7 @@ Image rgba_to_image(const std::uint8_t* rgba, int width, int height) {
   img.grey.resize(static_cast<std::size_t>(width) * height);
   for (std::size_t i = 0; i < img.grey.size(); ++i) {
     const std::uint8_t* p = rgba + 4 * i;
-    const double luma = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];  // Rec. 601
+    const double luma = rec601_luma(p[0], p[1], p[2]);
     const double a = p[3] / 255.0;
     img.grey[i] = static_cast<float>((a * luma + (1.0 - a) * 255.0) / 255.0);  // on white
   }
@@ -81,6 +82,40 @@ Image load_image(const std::string& path, const LoadOptions& options) {
       path, limits::kImageFileBytes, detail::Content::kBinary,
       [&](std::string_view start) { kind_of(bytes(start), start.size(), name); });
   return decode_bytes(bytes(data), data.size(), name, options);
+}
+
+Image image_from_samples(std::span<const float> samples, int width, int height, int channels,
+                         const std::string& name, const LoadOptions& options) {
+  if (channels < 1 || channels > 4) {
+    throw Error(name, "expected 1 to 4 channels (grey, grey + alpha, RGB, RGBA), got " +
+                          std::to_string(channels));
+  }
+  detail::check_image_size(width > 0 ? static_cast<std::uint64_t>(width) : 0,
+                           height > 0 ? static_cast<std::uint64_t>(height) : 0, name, options);
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const auto c = static_cast<std::size_t>(channels);
+  if (samples.size() != pixels * c) {
+    throw Error(name, "expected " + std::to_string(pixels * c) + " samples for " +
+                          std::to_string(width) + "x" + std::to_string(height) + "x" +
+                          std::to_string(channels) + ", got " + std::to_string(samples.size()));
+  }
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.grey.resize(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const float* p = samples.data() + c * i;
+    for (std::size_t k = 0; k < c; ++k) {
+      if (!std::isfinite(p[k])) throw Error(name, "a sample is not a finite number");
+    }
+    auto at = [&](std::size_t k) { return std::clamp(static_cast<double>(p[k]), 0.0, 1.0); };
+    const bool colour = channels >= 3;
+    const double luma = colour ? detail::rec601_luma(at(0), at(1), at(2)) : at(0);
+    const bool alpha = channels == 2 || channels == 4;
+    const double a = alpha ? at(c - 1) : 1.0;
+    img.grey[i] = static_cast<float>(a * luma + (1.0 - a));  // on white
+  }
+  return img;
 }
 
 Image sample_image(const LoadOptions& options) {

@@ -120,9 +120,8 @@ Image decode_pnm(const std::uint8_t* data, std::size_t size, const std::string& 
           if (s > maxval) in.fail("sample exceeds maxval");
           rgb[c] = static_cast<double>(s) * scale;
         }
-        value = channels == 1
-                    ? static_cast<float>(rgb[0])
-                    : static_cast<float>(0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]);
+        value = channels == 1 ? static_cast<float>(rgb[0])
+                              : static_cast<float>(rec601_luma(rgb[0], rgb[1], rgb[2]));
       }
       img.grey[y * w + x] = value;
     }

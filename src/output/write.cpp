@@ -371,4 +371,23 @@ void write_drawing(const Drawing& d, const std::string& path, const WriteOptions
   write_drawing(d, path, format_for_path(path), o);
 }
 
+std::string encode_drawing(const Drawing& d, Format format, const WriteOptions& o) {
+  return detail::encode_vector(d, format, o, format == Format::kPng ? "png" : "drawing");
+}
+
+WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions o, double dpi) {
+  constexpr double kPagePreviewDpi = 150.0;
+  if (dpi != 0.0 && !(dpi >= limits::kMinDpi && dpi <= limits::kMaxDpi)) {
+    throw OptionError("dpi", "must be a resolution in pixels per inch, " +
+                                 std::to_string(static_cast<int>(limits::kMinDpi)) + ".." +
+                                 std::to_string(static_cast<int>(limits::kMaxDpi)));
+  }
+  o.width_mm = plotted.width_mm;
+  o.layer_split_length /= plotted.mm_per_unit;
+  o.placement = plotted.placement;
+  const double preview_dpi = dpi > 0 ? dpi : plotted.placement ? kPagePreviewDpi : 0.0;
+  if (preview_dpi > 0) o.png_scale = preview_dpi / 25.4 * plotted.mm_per_unit;
+  return o;
+}
+
 }  // namespace scribble

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -221,6 +222,44 @@ TEST(ImageTest, WriteGreyPngRoundTrips) {
   const Image img = load_image(path);
   ASSERT_EQ(img.width, 3);
   for (std::size_t i = 0; i < grey.size(); ++i) EXPECT_NEAR(img.grey[i] * 255.0, grey[i], 1e-3);
+}
+
+TEST(ImageTest, SamplesConvertAsDecodedPixels) {
+  // Grey, grey + alpha, RGB and RGBA samples in 0..1: luma and compositing as the decoders.
+  const Image grey = image_from_samples(std::vector<float>{0.0f, 0.5f, 1.0f, 2.0f}, 2, 2, 1);
+  ASSERT_EQ(grey.width, 2);
+  ASSERT_EQ(grey.height, 2);
+  EXPECT_FLOAT_EQ(grey.at(1, 0), 0.5f);
+  EXPECT_FLOAT_EQ(grey.at(1, 1), 1.0f);  // clamped
+  const Image rgb = image_from_samples(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1}, 3, 1, 3);
+  EXPECT_NEAR(rgb.at(0, 0), 0.299, 1e-6);
+  EXPECT_NEAR(rgb.at(1, 0), 0.587, 1e-6);
+  EXPECT_NEAR(rgb.at(2, 0), 0.114, 1e-6);
+  const Image ga = image_from_samples(std::vector<float>{0, 0, 0, 0.5f, 0, 1}, 3, 1, 2);
+  EXPECT_NEAR(ga.at(0, 0), 1.0, 1e-6);  // transparent black on white
+  EXPECT_NEAR(ga.at(1, 0), 0.5, 1e-6);
+  EXPECT_NEAR(ga.at(2, 0), 0.0, 1e-6);
+  // The same pixels as a decoded 8-bit RGBA PNG give the same grey.
+  const std::vector<std::uint8_t> rgba = {200, 100, 50, 128};
+  const Image png = decode_image(encode_png(1, 1, PNG_COLOR_TYPE_RGB_ALPHA, 8, rgba), "t");
+  const Image mem = image_from_samples(
+      std::vector<float>{200 / 255.0f, 100 / 255.0f, 50 / 255.0f, 128 / 255.0f}, 1, 1, 4);
+  EXPECT_NEAR(mem.at(0, 0), png.at(0, 0), 1e-6);
+}
+
+TEST(ImageTest, SamplesWithABadShapeOrValueAreRefused) {
+  auto fails = [](std::vector<float> s, int w, int h, int c) {
+    try {
+      image_from_samples(s, w, h, c, "array");
+    } catch (const Error& e) {
+      return std::string(e.what()).rfind("array: ", 0) == 0;
+    }
+    return false;
+  };
+  EXPECT_TRUE(fails({0, 0, 0}, 2, 2, 1));  // too few samples
+  EXPECT_TRUE(fails({0, 0, 0, 0, 0}, 1, 1, 5));
+  EXPECT_TRUE(fails({}, 0, 0, 1));
+  EXPECT_TRUE(fails({std::numeric_limits<float>::quiet_NaN()}, 1, 1, 1));
 }
 
 }  // namespace

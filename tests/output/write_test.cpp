@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -271,6 +272,39 @@ TEST(Write, FormatsByExtensionAndByName) {
   EXPECT_EQ(format_for_extension("Eps", "--format"), Format::kEps);
   EXPECT_EQ(error_of([] { format_for_extension("docx", "--format"); }).rfind("--format: ", 0), 0u);
   EXPECT_EQ(error_of([] { format_for_path("dir.svg/noext"); }).rfind("dir.svg/noext: ", 0), 0u);
+}
+
+TEST(Write, EncodeDrawingIsTheBytesWriteDrawingWrites) {
+  const Drawing d = square(100.0);
+  const std::string path = ::testing::TempDir() + "encode_drawing.svg";
+  write_drawing(d, path);
+  std::ifstream in(path);
+  std::stringstream file;
+  file << in.rdbuf();
+  EXPECT_EQ(encode_drawing(d, Format::kSvg), file.str());
+  std::remove(path.c_str());
+  EXPECT_EQ(error_of([&] { encode_drawing(d, Format::kPng); }).rfind("png: ", 0), 0u);
+}
+
+TEST(Write, PlotWriteOptionsCarryThePlotsScaleAndPlacement) {
+  PlotResult r;
+  r.mm_per_unit = 1.0;  // on a page
+  r.width_mm = 210.0;
+  r.placement = Placement{512, 512, 0.37, 10, 20, 0};
+  WriteOptions base;
+  base.layer_split_length = 1000.0;  // mm
+  WriteOptions o = plot_write_options(r, base);
+  EXPECT_EQ(o.width_mm, 210.0);
+  EXPECT_EQ(o.layer_split_length, 1000.0);
+  ASSERT_TRUE(o.placement.has_value());
+  EXPECT_NEAR(o.png_scale, 150.0 / 25.4, 1e-12);  // a page preview is 150 dpi
+  r.placement.reset();
+  r.mm_per_unit = 0.25;  // no page: 0.25 mm per pixel
+  o = plot_write_options(r, base, 0.0);
+  EXPECT_EQ(o.layer_split_length, 4000.0);
+  EXPECT_EQ(o.png_scale, 1.0);  // one pixel per drawing unit
+  EXPECT_NEAR(plot_write_options(r, base, 300.0).png_scale, 300.0 / 25.4 * 0.25, 1e-12);
+  EXPECT_EQ(error_of([&] { plot_write_options(r, base, 1.0); }).rfind("dpi: ", 0), 0u);
 }
 
 }  // namespace
