@@ -15,6 +15,8 @@ option(SCRIBBLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SCRIBBLE_TESTS "Build the test suite" ON)
 option(SCRIBBLE_BENCH "Build the benchmarks" ON)
 option(SCRIBBLE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+option(SCRIBBLE_PYTHON "Build the Python module (python/) when pybind11, Python and NumPy are found"
+       ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ScribbleFlags)
@@ -29,6 +31,9 @@ find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(SCRIBBLE_PYTHON)
+  include(ScribblePython)  # optional: sets SCRIBBLE_PYTHON_FOUND
+endif()
 
 # One static library per pipeline stage (src/<stage>/*.cpp), so a stage and its tests build
 # without the others. `scribble` is the whole library.
@@ -111,4 +116,7 @@ if(SCRIBBLE_TESTS)
 endif()
 if(SCRIBBLE_BENCH)
   add_subdirectory(bench)
+endif()
+if(SCRIBBLE_PYTHON_FOUND)
+  add_subdirectory(python)
 endif()
