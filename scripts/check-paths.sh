@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 status=0
-roots='apps|bench|cmake|data|docs|fuzz|include|scripts|src|tests|\.ci'
+roots='apps|bench|cmake|data|docs|fuzz|include|python|scripts|src|tests|\.ci'
 while IFS=: read -r file line word; do
   path=${word%%[.,;:)\`\'\"]}
   path=${path%%[.,;:)\`\'\"]}
@@ -15,7 +15,7 @@ while IFS=: read -r file line word; do
     echo "check-paths: $file:$line: '$path' does not exist" >&2
     status=1
   fi
-done < <(git ls-files '*.cpp' '*.hpp' '*.md' '*.sh' '*.txt' '.ci/*' |
+done < <(git ls-files '*.cpp' '*.hpp' '*.md' '*.sh' '*.txt' '*.py' '.ci/*' |
          xargs grep -nE "(^|[^A-Za-z0-9_./-])($roots)/" | grep -v "shared_path(" |
          grep -oE "^[^:]+:[0-9]+:|(^|[^A-Za-z0-9_./-])($roots)/[A-Za-z0-9_./<>*{}\$-]*" |
          awk '/^[^:]+:[0-9]+:$/ { where = $0; next } { print where $0 }' |

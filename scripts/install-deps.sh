@@ -17,6 +17,7 @@ if $dev; then
   packages+=(clang-format librsvg2-bin ghostscript hp2xx)
   packages+=(chromium)  # the studio's browser test (tests/studio/browser.test.js)
 fi
+packages+=(python3-dev python3-numpy python3-pytest pybind11-dev)  # the Python module (python/)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
