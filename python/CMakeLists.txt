@@ -13,7 +13,8 @@ foreach(file __init__.py __init__.pyi py.typed)
 endforeach()
 
 # Debian's interpreter reads /usr/local/lib/python3.X/dist-packages; others site-packages.
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                        "import sysconfig; print(sysconfig.get_path('platlib'))"
                 OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
 get_filename_component(packages_name "${platlib}" NAME)
 if(NOT packages_name STREQUAL "dist-packages")
@@ -29,16 +30,20 @@ install(DIRECTORY ${package_dir} DESTINATION ${SCRIBBLE_PYTHON_INSTALL_DIR}
 if(SCRIBBLE_TESTS)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_missing
                   OUTPUT_QUIET ERROR_QUIET)
+  set(test_env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+      SCRIBBLE_CLI=$<TARGET_FILE:scribble_cli> SCRIBBLE_BUILD_DIR=${PROJECT_BINARY_DIR}
+      SCRIBBLE_PYTHON_INSTALL_DIR=${SCRIBBLE_PYTHON_INSTALL_DIR})
   file(GLOB test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(file ${test_files})
     get_filename_component(name ${file} NAME_WE)
     string(REGEX REPLACE "^test_" "python." name ${name})
     if(pytest_missing)
-      add_test(NAME ${name} COMMAND sh -c "echo 'SKIP: no pytest (Debian: python3-pytest)'; exit 77")
+      add_test(NAME ${name}
+               COMMAND sh -c "echo 'SKIP: no pytest (Debian: python3-pytest)'; exit 77")
     else()
       add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
     endif()
     set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS python
-                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SCRIBBLE_CLI=$<TARGET_FILE:scribble_cli>;PYTHONDONTWRITEBYTECODE=1")
+                         ENVIRONMENT "${test_env}")
   endforeach()
 endif()
