@@ -5,13 +5,19 @@ same job (camera.png, n points, seed 1), run alternately so both see the same ma
   PYTHONPATH=build/release/python /usr/bin/python3 bench/bench_python.py [--points N]
       [--runs K] [--cli build/release/scribble]
 
-Python's time is the call (loading the image from its path, stippling, the array back) in a
-warm interpreter; the CLI's is its whole process (start, load, stipple, the points to stdout).
-Prints one row per run and the ratio Python / CLI of each pair: median, min and max."""
+Like for like, each side is timed in a fresh process, so both first touch their memory (page
+faults: on a VM ~0.1-0.2 s of a 1 s job): the CLI's whole process (start, load the image,
+stipple, the points to stdout) against the first scribble.stipple(path, ...) call in a fresh
+`python3` (load, stipple, the array back; timed inside, after `import scribble, numpy`). Also
+shown: that process's whole time (plus the interpreter's start and numpy's import, ~0.13 s) and
+the same call again in this warm interpreter. Prints one row per run and the ratios of each
+run to its CLI time: median, min and max."""
 import argparse
+import os
 import pathlib
 import statistics
 import subprocess
+import sys
 import time
 
 import scribble
@@ -26,32 +32,47 @@ def main():
     ap.add_argument("--cli", default=str(ROOT / "build" / "release" / "scribble"))
     args = ap.parse_args()
     image = ROOT / "data" / "camera.png"
+    n = args.points
     # The points to stdout, thrown away: no file to write and rename.
-    cli = [args.cli, "stipple", str(image), "-q", "-o", "-", "-n", str(args.points),
-           "--seed", "1"]
-    subprocess.run(cli, check=True, stdout=subprocess.DEVNULL)  # warm the cache, check the job
-    reference = scribble.stipple(image, points=args.points, seed=1)
-    print(f"stipple camera.png, {args.points} points, seed 1, {args.runs} runs alternately")
-    print("| run | CLI s | Python s | Python / CLI |")
-    print("| --- | --- | --- | --- |")
-    ratios = []
+    cli = [args.cli, "stipple", str(image), "-q", "-o", "-", "-n", str(n), "--seed", "1"]
+    script = ("import time, numpy, scribble\n"
+              "start = time.perf_counter()\n"
+              f"scribble.stipple({str(image)!r}, points={n}, seed=1)\n"
+              "print(time.perf_counter() - start)\n")
+    python = [sys.executable, "-c", script]
+    env = dict(os.environ, PYTHONPATH=str(pathlib.Path(scribble.__file__).parents[1]))
+    reference = scribble.stipple(image, points=n, seed=1)  # also warms the file cache
+
+    def timed(which, s):
+        start = time.perf_counter()
+        if which == "cli":
+            subprocess.run(cli, check=True, stdout=subprocess.DEVNULL)
+        elif which == "python":
+            run = subprocess.run(python, check=True, env=env, capture_output=True, text=True)
+            s["call"] = float(run.stdout)
+        else:
+            points = scribble.stipple(image, points=n, seed=1)
+            assert (points == reference).all(), "the points must not depend on the run"
+        s[which] = time.perf_counter() - start
+
+    print(f"stipple camera.png, {n} points, seed 1, {args.runs} runs alternately")
+    print("| run | CLI process s | Python first call s | its process s | warm call s | "
+          "first call / CLI | process / CLI | warm / CLI |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    ratios = {"first call / CLI": [], "Python process / CLI": [], "warm call / CLI": []}
+    kinds = ["cli", "python", "warm"]
     for run in range(args.runs):
-        # Alternate which goes first, so a trend in the load favours neither.
-        order = ["cli", "py"] if run % 2 == 0 else ["py", "cli"]
-        seconds = {}
-        for which in order:
-            start = time.perf_counter()
-            if which == "cli":
-                subprocess.run(cli, check=True, stdout=subprocess.DEVNULL)
-            else:
-                points = scribble.stipple(image, points=args.points, seed=1)
-            seconds[which] = time.perf_counter() - start
-        assert (points == reference).all(), "the points must not depend on the run"
-        ratios.append(seconds["py"] / seconds["cli"])
-        print(f"| {run + 1} | {seconds['cli']:.3f} | {seconds['py']:.3f} | "
-              f"{ratios[-1]:.3f} |")
-    print(f"ratio Python / CLI: median {statistics.median(ratios):.3f}, "
-          f"min {min(ratios):.3f}, max {max(ratios):.3f}")
+        # Rotate which goes first, so a trend in the load favours none.
+        s = {}
+        for which in kinds[run % 3:] + kinds[:run % 3]:
+            timed(which, s)
+        row = [s["call"] / s["cli"], s["python"] / s["cli"], s["warm"] / s["cli"]]
+        for r, name in zip(row, ratios):
+            ratios[name].append(r)
+        print(f"| {run + 1} | {s['cli']:.3f} | {s['call']:.3f} | {s['python']:.3f} | "
+              f"{s['warm']:.3f} | " + " | ".join(f"{r:.3f}" for r in row) + " |")
+    for name, r in ratios.items():
+        print(f"{name}: median {statistics.median(r):.3f}, min {min(r):.3f}, max {max(r):.3f}")
 
 
 if __name__ == "__main__":
