@@ -59,6 +59,18 @@ PyDrawing make_drawing(double width, double height, const py::iterable& lines,
   return d;
 }
 
+// A size of the drawing, settable: the plot stage then runs again.
+template <double Drawing::*member>
+void def_size(py::class_<PyDrawing>& c, const char* name, const char* doc) {
+  c.def_property(
+      name, [](const PyDrawing& d) { return d.drawing.*member; },
+      [](PyDrawing& d, double size) {
+        d.drawing.*member = size;
+        d.plotted.reset();
+      },
+      doc);
+}
+
 std::string repr(const PyDrawing& d) {
   char text[256];
   std::snprintf(text, sizeof text,
@@ -73,34 +85,23 @@ std::string repr(const PyDrawing& d) {
 }  // namespace
 
 void define_drawing(py::module_& m) {
-  py::class_<PyDrawing>(m, "Drawing", R"(Line art over a width x height frame in source pixels.
+  py::class_<PyDrawing> c(m, "Drawing", R"(Line art over a width x height frame in source pixels.
 
 Made by render() and connect(), or from your own lines. Lines are stroked with line_width
 (round caps and joins), dots are discs of dot_diameter. save() and to_svg() place it on a page
 and order its strokes for the plotter (the library's plot stage), as the CLI does; the page and
-pen keywords given to render() are kept and can be overridden there.)")
-      .def(py::init(&make_drawing), "width"_a, "height"_a, "lines"_a = py::tuple(),
-           "dots"_a = py::none(), "line_width"_a = 1.0, "dot_diameter"_a = 0.0, "closed"_a = false,
-           "A drawing of `lines` ((k, 2) arrays) and `dots` ((m, 2) array) over the frame "
-           "[0, width] x [0, height]; `closed` is one flag for all lines or one per line.")
+pen keywords given to render() are kept and can be overridden there.)");
+  def_size<&Drawing::line_width>(c, "line_width",
+                                 "Stroke width (pixels): equal ink after render().");
+  def_size<&Drawing::dot_diameter>(c, "dot_diameter", "Dot diameter (pixels).");
+  c.def(py::init(&make_drawing), "width"_a, "height"_a, "lines"_a = py::tuple(),
+        "dots"_a = py::none(), "line_width"_a = 1.0, "dot_diameter"_a = 0.0, "closed"_a = false,
+        "A drawing of `lines` ((k, 2) arrays) and `dots` ((m, 2) array) over the frame "
+        "[0, width] x [0, height]; `closed` is one flag for all lines or one per line.")
       .def_property_readonly(
           "width", [](const PyDrawing& d) { return d.drawing.width; }, "Frame width (pixels).")
       .def_property_readonly(
           "height", [](const PyDrawing& d) { return d.drawing.height; }, "Frame height (pixels).")
-      .def_property(
-          "line_width", [](const PyDrawing& d) { return d.drawing.line_width; },
-          [](PyDrawing& d, double w) {
-            d.drawing.line_width = w;
-            d.plotted.reset();
-          },
-          "Stroke width (pixels): equal ink after render().")
-      .def_property(
-          "dot_diameter", [](const PyDrawing& d) { return d.drawing.dot_diameter; },
-          [](PyDrawing& d, double w) {
-            d.drawing.dot_diameter = w;
-            d.plotted.reset();
-          },
-          "Dot diameter (pixels).")
       .def_property_readonly(
           "lines",
           [](const PyDrawing& d) {

@@ -225,10 +225,10 @@ void parse_keywords(const py::kwargs& kwargs, unsigned groups, Args& args) {
 
 PlotOptions plot_options(const PlotArgs& a, Format format) {
   PlotOptions po = a.plot;
+  Page page = a.page.empty() ? Page{} : parse_page(a.page, a.landscape);
+  parse_align(a.align, page);  // checked with or without a page
   if (!a.page.empty()) {
-    Page page = parse_page(a.page, a.landscape);
     page.margin_mm = a.margin;
-    parse_align(a.align, page);
     page.rotate = a.rotate;
     po.page = page;
   }
@@ -241,6 +241,7 @@ WriteOptions write_options(const PlotArgs& a) {
   WriteOptions wo = a.write;
   wo.gcode = gcode_options(a);
   wo.validate();
+  plot_write_options(PlotResult{}, wo, a.dpi);  // checks the dpi before any work
   return wo;
 }
 

@@ -152,6 +152,12 @@ def test_bad_arguments(photo):
         scribble.render(photo, pen_width="-1mm")
     with pytest.raises(ValueError, match="page"):
         scribble.render(photo, page="a9")
+    with pytest.raises(ValueError, match="align"):
+        scribble.render(photo, align="sideways")  # checked before the work, page or not
+    with pytest.raises(ValueError, match="dpi"):
+        scribble.render(photo, dpi=1)
+    with pytest.raises(ValueError, match="gcode_dialect"):
+        scribble.Drawing(10, 10).save("x.gcode", gcode_dialect="foo")
     with pytest.raises(TypeError, match="did you mean 'points'"):
         scribble.stipple(photo, pionts=10)
     with pytest.raises(TypeError, match="unexpected keyword argument 'page'"):
