@@ -23,44 +23,11 @@ std::string dialect_help() {
   return s + " (default grbl-z); the --gcode-* flags override its settings";
 }
 
-// "X,Y" in mm (each may carry a unit, and a sign: machine coordinates can be negative).
-Point parse_park(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) {
-    throw OptionError("gcode.park", "expected X,Y (mm), got '" + text + "'");
-  }
-  auto coordinate = [&](std::string s) {
-    const bool negative = !s.empty() && s[0] == '-';  // machine coordinates may be negative
-    if (negative) s.erase(0, 1);
-    const double mm = parse_length(s, "gcode.park").mm;
-    return negative ? -mm : mm;
-  };
-  return {coordinate(text.substr(0, comma)), coordinate(text.substr(comma + 1))};
-}
-
 int parse_rotate(const std::string& text) {
   for (int turn : {0, 90, 180, 270}) {
     if (text == std::to_string(turn)) return turn;
   }
   throw OptionError("rotate", "must be 0, 90, 180 or 270 degrees, got '" + text + "'");
-}
-
-Corner parse_corner(const std::string& text) {
-  if (text == "bottom-left") return Corner::kBottomLeft;
-  if (text == "top-left") return Corner::kTopLeft;
-  if (text == "bottom-right") return Corner::kBottomRight;
-  if (text == "top-right") return Corner::kTopRight;
-  throw OptionError(
-      "gcode.origin",
-      "expected bottom-left, top-left, bottom-right or top-right, got '" + text + "'");
-}
-
-// SVG's own units: CSS has no metre.
-LengthUnit parse_svg_unit(const std::string& text) {
-  for (const LengthUnitInfo& u : length_units()) {
-    if (text == u.name && u.unit != LengthUnit::kM) return u.unit;
-  }
-  throw OptionError("svg_unit", "expected mm, cm, in, pt or px, got '" + text + "'");
 }
 
 // A length that must be positive when its flag is given (0 would silently mean "not set").
@@ -80,14 +47,7 @@ GcodeOptions gcode_options(const PlotArgs& a) {
   if (given(a, "--gcode-feed")) g.feed = a.gcode_feed;
   if (given(a, "--gcode-travel-feed")) g.travel_feed = a.gcode_travel_feed;
   if (given(a, "--gcode-origin")) g.origin = parse_corner(a.gcode_origin);
-  if (given(a, "--gcode-mirror")) {
-    const std::string& m = a.gcode_mirror;
-    if (m != "x" && m != "y" && m != "xy" && m != "none") {
-      throw OptionError("gcode.mirror", "expected x, y, xy or none, got '" + m + "'");
-    }
-    g.mirror_x = m == "x" || m == "xy";
-    g.mirror_y = m == "y" || m == "xy";
-  }
+  if (given(a, "--gcode-mirror")) parse_mirror(a.gcode_mirror, g);
   if (given(a, "--gcode-park")) g.park = parse_park(a.gcode_park);
   g.validate();
   return g;

@@ -49,6 +49,15 @@ std::span<const GcodeDialect> gcode_dialects();
 // The named dialect's options (case-insensitive); throws OptionError("gcode.dialect", ...).
 GcodeOptions gcode_dialect(std::string_view name);
 
+// The settings as users write them (the CLI's --gcode-origin, --gcode-mirror, --gcode-park):
+// "bottom-left", "top-left", "bottom-right" or "top-right", else OptionError("gcode.origin");
+Corner parse_corner(std::string_view text);
+// "x", "y", "xy" or "none" into mirror_x and mirror_y, else OptionError("gcode.mirror");
+void parse_mirror(std::string_view text, GcodeOptions& gcode);
+// "X,Y" machine coordinates in mm (each a length with an optional unit and sign), else
+// OptionError("gcode.park").
+Point parse_park(std::string_view text);
+
 // The plot-time estimate's speeds for this G-code: its feeds, and a pen lift that waits for
 // both dwells on top of `lift`'s own time.
 PlotSpeeds gcode_speeds(const GcodeOptions& gcode, const PlotSpeeds& lift);

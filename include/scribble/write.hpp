@@ -24,6 +24,10 @@ Format format_for_path(const std::string& path);
 // By extension without the dot ("svg", "EPS", "gcode", ...); throws Error(what, ...) otherwise.
 Format format_for_extension(const std::string& extension, const std::string& what);
 
+// An SVG unit for WriteOptions::svg_unit: mm, cm, in, pt or px (CSS has no metre); throws
+// OptionError("svg_unit") otherwise.
+LengthUnit parse_svg_unit(std::string_view text);
+
 struct WriteOptions {
   // Physical width of the drawing in millimetres (height follows the aspect ratio);
   // SVG width/height attributes, EPS/PDF page size. <= 0 means 0.25 mm per pixel.

@@ -85,6 +85,10 @@ class Drawing:
         gcode_dwell: float = ...,
         gcode_feed: float = ...,
         gcode_travel_feed: float = ...,
+        gcode_origin: str = ...,
+        gcode_mirror: str = ...,
+        gcode_park: Union[str, Tuple[Length, Length]] = ...,
+        svg_unit: str = ...,
     ) -> Dict[str, float]:
         """Writes SVG, EPS, PDF, PNG, HPGL or G-code (by extension); returns stats()."""
     def to_svg(self, **page: Any) -> str: ...
@@ -128,6 +132,10 @@ def render(
     gcode_dwell: float = ...,
     gcode_feed: float = ...,
     gcode_travel_feed: float = ...,
+    gcode_origin: str = "bottom-left",
+    gcode_mirror: str = "none",
+    gcode_park: Union[str, Tuple[Length, Length]] = ...,
+    svg_unit: str = "mm",
     progress: Optional[ProgressFn] = None,
 ) -> Drawing:
     """The whole pipeline, as `scribble render`."""

@@ -56,6 +56,8 @@ struct PlotArgs {
   std::string gcode_dialect = "grbl-z";
   std::optional<std::string> gcode_pen_up, gcode_pen_down;
   std::optional<double> gcode_dwell, gcode_feed, gcode_travel_feed;
+  std::optional<std::string> gcode_origin, gcode_mirror;
+  std::optional<Point> gcode_park;
 };
 
 // Everything one call's keywords set.

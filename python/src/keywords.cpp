@@ -94,6 +94,14 @@ Margins margins(std::string_view key, const py::handle& v) {
   return parse_margins(joined);
 }
 
+// Where the pen waits: "X,Y" as the CLI takes it, or a pair of lengths.
+Point park(std::string_view key, const py::handle& v) {
+  if (py::isinstance<py::str>(v)) return parse_park(v.cast<std::string>());
+  if (!py::isinstance<py::sequence>(v) || py::len(v) != 2) wrong_type(key, "\"X,Y\" or (x, y)", v);
+  const auto xy = v.cast<py::sequence>();
+  return {length_mm(key, xy[0], "gcode.park"), length_mm(key, xy[1], "gcode.park")};
+}
+
 struct Keyword {
   std::string_view name;
   unsigned group;
@@ -102,7 +110,7 @@ struct Keyword {
 };
 
 // clang-format off
-constexpr std::array<Keyword, 42> kKeywords{{
+constexpr std::array<Keyword, 46> kKeywords{{
   {"preprocess", kPreprocessOn, "preprocess", [](Args& a, std::string_view k, const py::handle& v) {
      if (!v.is_none()) a.render.preprocess = boolean(k, v); }},
   {"contrast", kPreprocess, "contrast", [](Args& a, std::string_view k, const py::handle& v) {
@@ -175,6 +183,14 @@ constexpr std::array<Keyword, 42> kKeywords{{
   {"gcode_travel_feed", kWrite, "gcode.travel_feed",
    [](Args& a, std::string_view k, const py::handle& v) {
      a.plot.gcode_travel_feed = number(k, v); }},
+  {"gcode_origin", kWrite, "gcode.origin", [](Args& a, std::string_view k, const py::handle& v) {
+     a.plot.gcode_origin = text(k, v); }},
+  {"gcode_mirror", kWrite, "gcode.mirror", [](Args& a, std::string_view k, const py::handle& v) {
+     a.plot.gcode_mirror = text(k, v); }},
+  {"gcode_park", kWrite, "gcode.park", [](Args& a, std::string_view k, const py::handle& v) {
+     a.plot.gcode_park = park(k, v); }},
+  {"svg_unit", kWrite, "svg_unit", [](Args& a, std::string_view k, const py::handle& v) {
+     a.plot.write.svg_unit = parse_svg_unit(text(k, v)); }},
   {"progress", kProgress, "progress", [](Args& a, std::string_view k, const py::handle& v) {
      if (!v.is_none() && !PyCallable_Check(v.ptr())) wrong_type(k, "a callable", v);
      a.progress = py::reinterpret_borrow<py::object>(v); }},
@@ -197,6 +213,9 @@ GcodeOptions gcode_options(const PlotArgs& a) {
   if (a.gcode_dwell) g.dwell_s = *a.gcode_dwell;
   if (a.gcode_feed) g.feed = *a.gcode_feed;
   if (a.gcode_travel_feed) g.travel_feed = *a.gcode_travel_feed;
+  if (a.gcode_origin) g.origin = parse_corner(*a.gcode_origin);
+  if (a.gcode_mirror) parse_mirror(*a.gcode_mirror, g);
+  if (a.gcode_park) g.park = *a.gcode_park;
   g.validate();
   return g;
 }

@@ -132,6 +132,10 @@ def test_drawing_from_lines_and_the_writers(tmp_path):
     servo = tmp_path / "servo.gcode"
     d.save(servo, page="a6", gcode_dialect="grbl-servo", gcode_feed=900)
     assert "M3" in servo.read_text() and "F900" in servo.read_text()
+    flipped = tmp_path / "flipped.gcode"
+    d.save(flipped, page="a6", gcode_origin="top-left", gcode_mirror="x", gcode_park=(5, "1cm"))
+    assert "G0 X5 Y10" in flipped.read_text()  # parked at the end
+    assert 'width="396.85' in d.to_svg(page="a6", svg_unit="px")  # 105 mm at 96 px/in
     stats = d.stats(page="a4", pen_width="0.3mm")
     assert stats["pen_lifts"] >= stats["pen_lifts_lower_bound"] and stats["seconds"] > 0
 

@@ -12,6 +12,7 @@
 #include "scribble/error.hpp"
 #include "scribble/limits.hpp"
 #include "scribble/names.hpp"
+#include "scribble/units.hpp"
 
 namespace scribble {
 namespace {
@@ -128,6 +129,38 @@ void GcodeOptions::validate() const {
                 std::abs(park->y) <= limits::kMaxPhysicalMm)) {
     throw OptionError("gcode.park", "must be a machine position within +-100 m");
   }
+}
+
+Corner parse_corner(std::string_view text) {
+  if (text == "bottom-left") return Corner::kBottomLeft;
+  if (text == "top-left") return Corner::kTopLeft;
+  if (text == "bottom-right") return Corner::kBottomRight;
+  if (text == "top-right") return Corner::kTopRight;
+  throw OptionError(
+      "gcode.origin",
+      "expected bottom-left, top-left, bottom-right or top-right, got '" + std::string(text) + "'");
+}
+
+void parse_mirror(std::string_view m, GcodeOptions& g) {
+  if (m != "x" && m != "y" && m != "xy" && m != "none") {
+    throw OptionError("gcode.mirror", "expected x, y, xy or none, got '" + std::string(m) + "'");
+  }
+  g.mirror_x = m == "x" || m == "xy";
+  g.mirror_y = m == "y" || m == "xy";
+}
+
+Point parse_park(std::string_view text) {
+  const auto comma = text.find(',');
+  if (comma == std::string_view::npos) {
+    throw OptionError("gcode.park", "expected X,Y (mm), got '" + std::string(text) + "'");
+  }
+  auto coordinate = [](std::string_view s) {
+    const bool negative = !s.empty() && s[0] == '-';  // machine coordinates may be negative
+    if (negative) s.remove_prefix(1);
+    const double mm = parse_length(s, "gcode.park").mm;
+    return negative ? -mm : mm;
+  };
+  return {coordinate(text.substr(0, comma)), coordinate(text.substr(comma + 1))};
 }
 
 PlotSpeeds gcode_speeds(const GcodeOptions& g, const PlotSpeeds& lift) {

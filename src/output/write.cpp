@@ -308,6 +308,13 @@ void WriteOptions::validate() const {
   gcode.validate();
 }
 
+LengthUnit parse_svg_unit(std::string_view text) {
+  for (const LengthUnitInfo& u : length_units()) {
+    if (text == u.name && u.unit != LengthUnit::kM) return u.unit;
+  }
+  throw OptionError("svg_unit", "expected mm, cm, in, pt or px, got '" + std::string(text) + "'");
+}
+
 Format format_for_extension(const std::string& extension, const std::string& what) {
   std::string ext = extension;
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

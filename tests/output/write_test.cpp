@@ -307,5 +307,22 @@ TEST(Write, PlotWriteOptionsCarryThePlotsScaleAndPlacement) {
   EXPECT_EQ(error_of([&] { plot_write_options(r, base, 1.0); }).rfind("dpi: ", 0), 0u);
 }
 
+TEST(Write, GcodeAndSvgSettingsAsUsersWriteThem) {
+  EXPECT_EQ(parse_corner("top-right"), Corner::kTopRight);
+  EXPECT_EQ(error_of([] { parse_corner("north"); }).rfind("gcode.origin: ", 0), 0u);
+  GcodeOptions g;
+  parse_mirror("xy", g);
+  EXPECT_TRUE(g.mirror_x && g.mirror_y);
+  parse_mirror("none", g);
+  EXPECT_FALSE(g.mirror_x || g.mirror_y);
+  EXPECT_EQ(error_of([&] { parse_mirror("z", g); }).rfind("gcode.mirror: ", 0), 0u);
+  const Point p = parse_park("-1cm,20");
+  EXPECT_DOUBLE_EQ(p.x, -10.0);
+  EXPECT_DOUBLE_EQ(p.y, 20.0);
+  EXPECT_EQ(error_of([] { parse_park("10"); }).rfind("gcode.park: ", 0), 0u);
+  EXPECT_EQ(parse_svg_unit("px"), LengthUnit::kPx);
+  EXPECT_EQ(error_of([] { parse_svg_unit("m"); }).rfind("svg_unit: ", 0), 0u);
+}
+
 }  // namespace
 }  // namespace scribble
