@@ -42,6 +42,18 @@ enum Group : unsigned {
   kTargetInk = 1u << 10,    // ink: connect()'s equal-ink target
 };
 
+// What each function takes.
+constexpr unsigned kRenderKeywords = kStyle | kPreprocessOn | kPreprocess | kStipple | kTour |
+                                     kInk | kCalibrate | kPlot | kWrite | kProgress;
+constexpr unsigned kPreprocessKeywords = kPreprocess;
+constexpr unsigned kStippleKeywords = kPreprocessOn | kPreprocess | kStipple | kProgress;
+constexpr unsigned kConnectKeywords = kStyle | kTour | kInk | kTargetInk | kProgress;
+constexpr unsigned kTspKeywords = kTour | kProgress;
+constexpr unsigned kSaveKeywords = kPlot | kWrite;  // Drawing.save(), stats(), to_svg()
+
+// The keywords of `groups`, in the table's order.
+std::vector<std::string_view> keywords_of(unsigned groups);
+
 // The page, pen and writer keywords as given, resolved into options for each save: they are
 // kept with a Drawing and overridden by the keywords of save().
 struct PlotArgs {

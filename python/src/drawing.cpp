@@ -29,7 +29,7 @@ struct Plotted {
 Plotted plotted(const PyDrawing& d, const py::kwargs& kwargs, Format format) {
   Args args;
   args.plot = d.plot;
-  parse_keywords(kwargs, kPlot | kWrite, args);
+  parse_keywords(kwargs, kSaveKeywords, args);
   const PlotOptions po = plot_options(args.plot, format);
   write_options(args.plot);  // checked before the work
   if (d.plotted && kwargs.empty() && format != Format::kGcode) return {*d.plotted, args.plot};

@@ -222,11 +222,16 @@ GcodeOptions gcode_options(const PlotArgs& a) {
 
 }  // namespace
 
-void parse_keywords(const py::kwargs& kwargs, unsigned groups, Args& args) {
-  std::vector<std::string_view> accepted;
+std::vector<std::string_view> keywords_of(unsigned groups) {
+  std::vector<std::string_view> names;
   for (const Keyword& k : kKeywords) {
-    if (k.group & groups) accepted.push_back(k.name);
+    if (k.group & groups) names.push_back(k.name);
   }
+  return names;
+}
+
+void parse_keywords(const py::kwargs& kwargs, unsigned groups, Args& args) {
+  const std::vector<std::string_view> accepted = keywords_of(groups);
   for (const auto& [key, value] : kwargs) {
     const std::string name = py::str(key);
     const Keyword* found = nullptr;

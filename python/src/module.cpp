@@ -21,10 +21,7 @@ using namespace pybind11::literals;
 PyDrawing render_image(const py::handle& image, const py::kwargs& kwargs) {
   Args args;
   args.render.connect.tour.seed = args.render.stipple.seed;
-  parse_keywords(kwargs,
-                 kStyle | kPreprocessOn | kPreprocess | kStipple | kTour | kInk | kCalibrate |
-                     kPlot | kWrite | kProgress,
-                 args);
+  parse_keywords(kwargs, kRenderKeywords, args);
   RenderOptions& ro = args.render;
   ro.plot = plot_options(args.plot, Format::kSvg);
   write_options(args.plot);  // checked before the work, as the CLI does
@@ -47,7 +44,7 @@ PyDrawing render_image(const py::handle& image, const py::kwargs& kwargs) {
 
 py::array_t<double> preprocess_image(const py::handle& image, const py::kwargs& kwargs) {
   Args args;
-  parse_keywords(kwargs, kPreprocess, args);
+  parse_keywords(kwargs, kPreprocessKeywords, args);
   args.render.preprocessing.validate();
   const Image img = to_image(image);
   const DensityMap p = call_released(py::none(), [&](const ProgressCallback&) {
@@ -64,7 +61,7 @@ py::array_t<double> darkness_of(const py::handle& image) {
 py::array_t<double> stipple_image(const py::handle& image, const py::kwargs& kwargs) {
   Args args;
   args.render.stipple = StippleOptions{};  // the stipple command's defaults, not render's
-  parse_keywords(kwargs, kPreprocessOn | kPreprocess | kStipple | kProgress, args);
+  parse_keywords(kwargs, kStippleKeywords, args);
   StippleOptions& so = args.render.stipple;
   so.validate();
   args.render.preprocessing.validate();
@@ -82,7 +79,7 @@ PyDrawing connect_points(const py::handle& points, const py::object& width,
                          const py::object& height, const py::kwargs& kwargs) {
   Args args;
   args.render.connect.style = Style::kDelaunay;  // the connect command's default
-  parse_keywords(kwargs, kStyle | kTour | kInk | kTargetInk | kProgress, args);
+  parse_keywords(kwargs, kConnectKeywords, args);
   ConnectOptions& co = args.render.connect;
   co.validate();
   args.render.ink.validate();
@@ -123,7 +120,7 @@ PyDrawing connect_points(const py::handle& points, const py::object& width,
 py::array_t<std::int64_t> tsp_points(const py::handle& points, const py::kwargs& kwargs) {
   Args args;
   args.render.connect.tour = TourOptions{};  // the tsp command's defaults
-  parse_keywords(kwargs, kTour | kProgress, args);
+  parse_keywords(kwargs, kTspKeywords, args);
   TourOptions& to = args.render.connect.tour;
   to.validate();
   const std::vector<Point> pts = to_points(points);
@@ -205,6 +202,19 @@ PYBIND11_MODULE(_scribble, m) {
   py::list names;
   for (const StyleInfo& s : styles()) names.append(std::string(s.name));
   m.attr("STYLES") = py::tuple(names);
+  // The keywords each function takes, for the test that holds the type stub to them.
+  py::dict keywords;
+  for (const auto& [name, groups] : {std::pair{"render", kRenderKeywords},
+                                     {"preprocess", kPreprocessKeywords},
+                                     {"stipple", kStippleKeywords},
+                                     {"connect", kConnectKeywords},
+                                     {"tsp", kTspKeywords},
+                                     {"Drawing.save", kSaveKeywords}}) {
+    py::list list;
+    for (std::string_view k : keywords_of(groups)) list.append(std::string(k));
+    keywords[name] = list;
+  }
+  m.attr("_KEYWORDS") = keywords;
 
   m.def("render", &render_image, "image"_a,
         "The whole pipeline: pre-processing, stippling, connecting at equal ink, calibration, "

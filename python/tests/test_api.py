@@ -1,5 +1,6 @@
 """The Python API: shapes and dtypes, the stages' invariants, equal ink, errors, and the round
 trip render -> save -> evaluate. Tolerances, never exact bytes."""
+import ast
 import os
 import pathlib
 
@@ -192,6 +193,15 @@ def test_stub_declares_the_api():
     stub = (pathlib.Path(scribble.__file__).parent / "__init__.pyi").read_text()
     for name in scribble.__all__:
         assert name in stub, name
+    # Each function's keyword-only parameters in the stub are the keywords it takes.
+    tree = ast.parse(stub)
+    functions = {f.name: f for f in tree.body if isinstance(f, ast.FunctionDef)}
+    for c in (c for c in tree.body if isinstance(c, ast.ClassDef)):
+        functions.update({f"{c.name}.{f.name}": f for f in c.body
+                          if isinstance(f, ast.FunctionDef)})
+    for name, accepted in scribble._scribble._KEYWORDS.items():
+        declared = [a.arg for a in functions[name].args.kwonlyargs]
+        assert sorted(declared) == sorted(accepted), name
     assert (pathlib.Path(scribble.__file__).parent / "py.typed").exists()
     assert os.path.basename(scribble._scribble.__file__).startswith("_scribble")
     assert scribble.render.__doc__ and scribble.Drawing.save.__doc__
