@@ -92,6 +92,8 @@ class Drawing:
     ) -> Dict[str, float]:
         """Writes SVG, EPS, PDF, PNG, HPGL or G-code (by extension); returns stats()."""
     def to_svg(self, **page: Any) -> str: ...
+    def plotted(self, **page: Any) -> "Drawing":
+        """On the page in mm, strokes merged and ordered, as the plotter draws it."""
 
 def render(
     image: ImageLike,

@@ -174,6 +174,21 @@ pen keywords given to render() are kept and can be overridden there.)");
             return encode_drawing(r.result.drawing, Format::kSvg, wo);
           },
           "The SVG save() would write, as text (same keywords).")
+      .def(
+          "plotted",
+          [](const PyDrawing& d, const py::kwargs& kwargs) {
+            const Plotted r = plotted(d, kwargs, Format::kSvg);
+            PyDrawing out;
+            out.drawing = r.result.drawing;
+            out.plot.plot.width_mm = r.result.width_mm;  // saved again at the same size
+            out.style = d.style;
+            out.points = d.points;
+            return out;
+          },
+          "The drawing as the plotter draws it (same keywords as save()): on the page in mm "
+          "(origin its top-left corner) or in its own units without a page, strokes merged "
+          "and ordered, dots as pen strokes with a pen; for vpype and other tools that take "
+          "physical coordinates.")
       .def("__repr__", &repr);
 }
 

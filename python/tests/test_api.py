@@ -141,6 +141,19 @@ def test_drawing_from_lines_and_the_writers(tmp_path):
     assert stats["pen_lifts"] >= stats["pen_lifts_lower_bound"] and stats["seconds"] > 0
 
 
+def test_plotted_is_on_the_page_in_mm(photo, tmp_path):
+    d = scribble.render(photo, style="delaunay", points=400, calibrate=0)
+    page = d.plotted(page="a5", margin="1cm")
+    assert (page.width, page.height) == pytest.approx((148, 210))
+    everything = np.concatenate(page.lines)
+    assert everything.min() >= 10 - 1e-6 and everything[:, 0].max() <= 138 + 1e-6
+    stats = d.stats(page="a5", margin="1cm")
+    assert len(page.lines) == stats["pen_lifts"]  # the strokes as the plotter draws them
+    assert page.line_width == pytest.approx(d.line_width * 128 / 160)  # 128 mm across
+    again = page.save(tmp_path / "again.svg")
+    assert again["width_mm"] == pytest.approx(148) and again["pen_lifts"] == stats["pen_lifts"]
+
+
 def test_bad_style_raises_value_error_naming_the_closest(photo):
     with pytest.raises(ValueError, match="did you mean 'voronoi'"):
         scribble.render(photo, style="voronio", points=100)
