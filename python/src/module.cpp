@@ -20,8 +20,7 @@ using namespace pybind11::literals;
 
 PyDrawing render_image(const py::handle& image, const py::kwargs& kwargs) {
   Args args;
-  args.render.connect.tour.seed = args.render.stipple.seed;
-  parse_keywords(kwargs, kRenderKeywords, args);
+  parse_keywords(kwargs, kRenderKeywords, args);  // seed= seeds the stipples and the tour
   RenderOptions& ro = args.render;
   ro.plot = plot_options(args.plot, Format::kSvg);
   write_options(args.plot);  // checked before the work, as the CLI does
