@@ -3,7 +3,7 @@
 same job (camera.png, n points, seed 1), run alternately so both see the same machine load.
 
   PYTHONPATH=build/release/python /usr/bin/python3 bench/bench_python.py [--points N]
-      [--runs K] [--cli build/release/scribble]
+      [--runs K] [--threads T] [--cli build/release/scribble]
 
 Like for like, each side is timed in a fresh process, so both first touch their memory (page
 faults: on a VM ~0.1-0.2 s of a 1 s job): the CLI's whole process (start, load the image,
@@ -29,19 +29,21 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--points", type=int, default=10000)
     ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--threads", type=int, default=0, help="stippling threads (0: per core)")
     ap.add_argument("--cli", default=str(ROOT / "build" / "release" / "scribble"))
     args = ap.parse_args()
     image = ROOT / "data" / "camera.png"
-    n = args.points
+    n, threads = args.points, args.threads
     # The points to stdout, thrown away: no file to write and rename.
-    cli = [args.cli, "stipple", str(image), "-q", "-o", "-", "-n", str(n), "--seed", "1"]
+    cli = [args.cli, "stipple", str(image), "-q", "-o", "-", "-n", str(n), "--seed", "1",
+           "--threads", str(threads)]
     script = ("import time, numpy, scribble\n"
               "start = time.perf_counter()\n"
-              f"scribble.stipple({str(image)!r}, points={n}, seed=1)\n"
+              f"scribble.stipple({str(image)!r}, points={n}, seed=1, threads={threads})\n"
               "print(time.perf_counter() - start)\n")
     python = [sys.executable, "-c", script]
     env = dict(os.environ, PYTHONPATH=str(pathlib.Path(scribble.__file__).parents[1]))
-    reference = scribble.stipple(image, points=n, seed=1)  # also warms the file cache
+    reference = scribble.stipple(image, points=n, seed=1, threads=threads)  # warms the cache
 
     def timed(which, s):
         start = time.perf_counter()
@@ -51,11 +53,12 @@ def main():
             run = subprocess.run(python, check=True, env=env, capture_output=True, text=True)
             s["call"] = float(run.stdout)
         else:
-            points = scribble.stipple(image, points=n, seed=1)
+            points = scribble.stipple(image, points=n, seed=1, threads=threads)
             assert (points == reference).all(), "the points must not depend on the run"
         s[which] = time.perf_counter() - start
 
-    print(f"stipple camera.png, {n} points, seed 1, {args.runs} runs alternately")
+    print(f"stipple camera.png, {n} points, seed 1, threads {threads}, {args.runs} runs "
+          "alternately")
     print("| run | CLI process s | Python first call s | its process s | warm call s | "
           "first call / CLI | process / CLI | warm / CLI |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
