@@ -37,6 +37,14 @@ def test_render_reports_equal_ink(photo):
     assert d.points == 800
 
 
+def test_render_dots_and_density_division(photo):
+    dots = scribble.render(photo, style="stipples", points=500, calibrate=0)
+    assert dots.dots.shape == (500, 2) and dots.lines == [] and dots.dot_diameter > 0
+    assert dots.ink["ratio"] == pytest.approx(1.0, abs=0.05)
+    loop = scribble.render(photo, style="rd-loop", points=300, calibrate=0)
+    assert len(loop.lines) == 1 and loop.closed == [True] and loop.stats()["pen_lifts"] == 1
+
+
 def test_stipple_is_n_points_inside_the_frame(photo):
     pts = scribble.stipple(photo, points=1000)
     assert pts.shape == (1000, 2) and pts.dtype == np.float64
