@@ -9,7 +9,8 @@ import pytest
 
 import scribble
 
-EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "stipple_connect.py"
+SOURCE = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLE = SOURCE / "python" / "examples" / "stipple_connect.py"
 
 
 def test_example_script_writes_an_a5_tour(tmp_path):
@@ -24,6 +25,15 @@ def test_example_script_writes_an_a5_tour(tmp_path):
     assert 'width="148mm"' in svg  # on the A5 page
     d = scribble.evaluate(scribble.sample_image(), tmp_path / "tsp.svg")
     assert d["ink_ratio"] == pytest.approx(1.0, abs=0.06)
+
+
+def test_readme_python_example_runs(tmp_path):
+    readme = (SOURCE / "README.md").read_text()
+    code = readme.split("```python\n", 1)[1].split("```", 1)[0]
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert (tmp_path / "tsp.svg").exists() and (tmp_path / "voronoi.png").exists()
 
 
 @pytest.mark.skipif("SCRIBBLE_CLI" not in os.environ, reason="needs the CLI (ctest sets it)")
