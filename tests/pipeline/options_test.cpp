@@ -115,20 +115,26 @@ RenderOptions small_tsp_with_a_pass() {
   return o;
 }
 
+// The drawing is the one tour solve_tour gives for the stipples and `tour`.
+void expect_toured_as_asked(const RenderResult& r, const TourOptions& tour) {
+  ASSERT_EQ(r.drawing.lines.size(), 1u);
+  const std::vector<Point>& drawn = r.drawing.lines[0].points;
+  const std::vector<int> order = solve_tour(r.stipples.points, tour);
+  ASSERT_EQ(drawn.size(), order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    ASSERT_EQ(drawn[k].x, r.stipples.points[order[k]].x) << k;
+    ASSERT_EQ(drawn[k].y, r.stipples.points[order[k]].y) << k;
+  }
+}
+
 // The renders that are only measured use quick tours; the one returned is toured as asked.
 TEST(RenderOptions, TheKeptRenderGetsTheTourAskedFor) {
   const Image image = test::ramp_image(120, 100, 0.1, 0.9);
   RenderOptions o = small_tsp_with_a_pass();
   const RenderResult r = render(image, o);
-  ASSERT_EQ(r.drawing.lines.size(), 1u);
-  const std::vector<Point>& drawn = r.drawing.lines[0].points;
+  expect_toured_as_asked(r, o.connect.tour);
   const std::vector<Point>& points = r.stipples.points;
   const std::vector<int> full = solve_tour(points, o.connect.tour);
-  ASSERT_EQ(drawn.size(), full.size());
-  for (std::size_t k = 0; k < full.size(); ++k) {
-    ASSERT_EQ(drawn[k].x, points[full[k]].x) << k;
-    ASSERT_EQ(drawn[k].y, points[full[k]].y) << k;
-  }
   TourOptions quick = o.connect.tour;
   quick.max_kicks = 0;
   EXPECT_LT(tour_length(points, full), tour_length(points, solve_tour(points, quick)));
@@ -157,14 +163,7 @@ TEST(RenderOptions, CoarseToFineTheKeptRenderGetsTheTourAskedFor) {
                                             "tour final"}));
   EXPECT_LT(drop, 0.05);
   EXPECT_NEAR(job, 1.0, 1e-9);
-  ASSERT_EQ(r.drawing.lines.size(), 1u);
-  const std::vector<Point>& drawn = r.drawing.lines[0].points;
-  const std::vector<int> full = solve_tour(r.stipples.points, o.connect.tour);
-  ASSERT_EQ(drawn.size(), full.size());
-  for (std::size_t k = 0; k < full.size(); ++k) {
-    ASSERT_EQ(drawn[k].x, r.stipples.points[full[k]].x) << k;
-    ASSERT_EQ(drawn[k].y, r.stipples.points[full[k]].y) << k;
-  }
+  expect_toured_as_asked(r, o.connect.tour);
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
 }
 
