@@ -5,7 +5,6 @@
 
 #include "scribble/error.hpp"
 #include "scribble/gcode.hpp"
-#include "scribble/limits.hpp"
 #include "scribble/plot.hpp"
 
 namespace scribble::cli {
@@ -169,11 +168,7 @@ WriteOptions validated_write_options(const PlotArgs& a) {
   wo.layer_split_length =
       positive_length(a, "--layer-split-length", a.layer_split, "layer_split_length");
   wo.svg_unit = parse_svg_unit(a.svg_unit);
-  if (given(a, "--dpi") && !(a.dpi >= limits::kMinDpi && a.dpi <= limits::kMaxDpi)) {
-    throw OptionError("dpi", "must be a resolution in pixels per inch, " +
-                                 std::to_string(static_cast<int>(limits::kMinDpi)) + ".." +
-                                 std::to_string(static_cast<int>(limits::kMaxDpi)));
-  }
+  if (given(a, "--dpi")) check_dpi(a.dpi);
   wo.gcode = gcode_options(a);
   wo.validate();
   return wo;

@@ -71,11 +71,14 @@ void write_drawing(const Drawing& drawing, const std::string& path,
 // after the same checks. Throws Error("png", ...) for PNG.
 std::string encode_drawing(const Drawing& drawing, Format format, const WriteOptions& options = {});
 
+// Throws OptionError("dpi") unless `dpi` is a PNG resolution in limits::kMinDpi..kMaxDpi pixels
+// per inch (front ends check a given --dpi / dpi= with it before any work).
+void check_dpi(double dpi);
+
 // `options` completed for writing the plot stage's result: its physical width and placement,
 // layer_split_length converted from mm to the plotted drawing's units, and for PNG `dpi`
-// pixels per inch (0: 150 on a page, else one pixel per drawing unit; otherwise
-// OptionError("dpi") outside limits::kMinDpi..kMaxDpi). How every front end writes what
-// plot() returns.
+// pixels per inch (0: 150 on a page, else one pixel per drawing unit; otherwise check_dpi).
+// How every front end writes what plot() returns.
 WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions options, double dpi = 0.0);
 
 }  // namespace scribble

@@ -265,7 +265,7 @@ WriteOptions write_options(const PlotArgs& a) {
   WriteOptions wo = a.write;
   wo.gcode = gcode_options(a);
   wo.validate();
-  plot_write_options(PlotResult{}, wo, a.dpi);  // checks the dpi before any work
+  if (a.dpi != 0.0) check_dpi(a.dpi);  // before any work
   return wo;
 }
 

@@ -382,13 +382,17 @@ std::string encode_drawing(const Drawing& d, Format format, const WriteOptions& 
   return detail::encode_vector(d, format, o, format == Format::kPng ? "png" : "drawing");
 }
 
-WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions o, double dpi) {
-  constexpr double kPagePreviewDpi = 150.0;
-  if (dpi != 0.0 && !(dpi >= limits::kMinDpi && dpi <= limits::kMaxDpi)) {
+void check_dpi(double dpi) {
+  if (!(dpi >= limits::kMinDpi && dpi <= limits::kMaxDpi)) {
     throw OptionError("dpi", "must be a resolution in pixels per inch, " +
                                  std::to_string(static_cast<int>(limits::kMinDpi)) + ".." +
                                  std::to_string(static_cast<int>(limits::kMaxDpi)));
   }
+}
+
+WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions o, double dpi) {
+  constexpr double kPagePreviewDpi = 150.0;
+  if (dpi != 0.0) check_dpi(dpi);
   o.width_mm = plotted.width_mm;
   o.layer_split_length /= plotted.mm_per_unit;
   o.placement = plotted.placement;

@@ -19,6 +19,7 @@
 #include "output/number_format.hpp"
 #include "scribble/error.hpp"
 #include "scribble/gcode.hpp"
+#include "scribble/limits.hpp"
 #include "support/synthetic.hpp"
 
 namespace scribble {
@@ -305,6 +306,11 @@ TEST(Write, PlotWriteOptionsCarryThePlotsScaleAndPlacement) {
   EXPECT_EQ(o.png_scale, 1.0);  // one pixel per drawing unit
   EXPECT_NEAR(plot_write_options(r, base, 300.0).png_scale, 300.0 / 25.4 * 0.25, 1e-12);
   EXPECT_EQ(error_of([&] { plot_write_options(r, base, 1.0); }).rfind("dpi: ", 0), 0u);
+  // check_dpi: 0 is only plot_write_options' "default", not a resolution.
+  EXPECT_NO_THROW(check_dpi(limits::kMinDpi));
+  EXPECT_NO_THROW(check_dpi(limits::kMaxDpi));
+  EXPECT_EQ(error_of([] { check_dpi(0.0); }).rfind("dpi: ", 0), 0u);
+  EXPECT_EQ(error_of([] { check_dpi(limits::kMaxDpi + 1); }).rfind("dpi: ", 0), 0u);
 }
 
 TEST(Write, GcodeAndSvgSettingsAsUsersWriteThem) {
