@@ -433,9 +433,9 @@ RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::s
 // Coarse to fine: with many points, the pen solve and the calibration passes run on a reduced
 // problem of about kCoarsePoints points, and the full-size render follows once, with the count
 // scaled up and the corrections found there (refined on a preview first, full_size_render).
-// The reduction keeps what the ink and the tone
-// depend on: the pen in point spacings (n / k points and a pen sqrt(k) wider give lines and
-// dots the same ink: coverage ~ w sqrt(n) resp. n w^2), and the darkness itself.
+// The reduction keeps what the ink and the tone depend on: the pen in point spacings (n / k
+// points and a pen sqrt(k) wider give lines and dots the same ink: coverage ~ w sqrt(n) resp.
+// n w^2), and the darkness itself.
 constexpr double kCoarsePoints = 10000.0;
 constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves too little
 constexpr int kFullPasses = 1;
@@ -445,7 +445,7 @@ constexpr int kFullPasses = 1;
 // set for equal ink (its less settled points make a ~4 % longer tour, so the pen's width would
 // carry ~4 % more ink and bias the measured curve). On the A4 job (camera, 0.3 mm pen, 165,434
 // points) it costs ~45 % of a full stippling and measured gamma 1.007 / MAE(2h) 0.0111, against
-// 1.006 / 0.0112 with a full render (6 iterations: gamma 1.009).
+// 1.006 / 0.0113 with a full render (6 iterations: gamma 1.009).
 constexpr int kPreviewIterations = 8;
 constexpr double kPreviewCapacityTolerance = 1e-2;
 

@@ -3,7 +3,7 @@
 // 1987), so its edges are exactly the pairs of sites whose power cells share an edge. This is
 // the only translation unit of the stipple stage that includes CGAL.
 // CGAL 5.5 has no static filter for the power test (it goes straight to interval arithmetic,
-// which switches the FPU rounding mode on every call: ~40 % of the triangulation's time). We
+// which switches the FPU rounding mode on every call: 13 % of an A4 job's samples). We
 // add one in Shewchuk's style (1997, "Adaptive precision floating-point arithmetic and fast
 // robust geometric predicates"): the determinant in doubles with an a-priori error bound, and
 // CGAL's exact predicate when the sign is not certain, so the triangulation is unchanged.

@@ -22,13 +22,15 @@ struct Adjacency {
 // REQUIRES: weights.size() == sites.size().
 Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights);
 
-// The power test the triangulation uses: the sign (+1 / 0 / -1) of the orientation-corrected
-// power of site t with respect to the power circle of p, q, r (CGAL's
-// power_side_of_oriented_power_circle_2), from a floating-point filter with an exact fallback.
+// A site with its power weight (power distance |x - at|^2 - weight).
 struct WeightedSite {
   Point at;
   double weight = 0.0;
 };
+
+// The power test the triangulation uses: the sign (+1 / 0 / -1) of the orientation-corrected
+// power of site t with respect to the power circle of p, q, r (CGAL's
+// power_side_of_oriented_power_circle_2), from a floating-point filter with an exact fallback.
 int power_side(const WeightedSite& p, const WeightedSite& q, const WeightedSite& r,
                const WeightedSite& t);
 // The same by CGAL's own predicate alone (interval filter, then exact): the reference.
