@@ -24,7 +24,13 @@ bool JobProgress::report(const Progress& p, const std::string& tail) {
   const std::string stage = std::string(p.stage) + tail;
   Progress out = p;
   out.stage = stage;
-  out.job = planned_ > 0.0 ? std::min(1.0, (done_ + within * cost_) / planned_) : -1.0;
+  if (planned_ > 0.0) {
+    // When the plan grows (a pen step it did not count), the figure waits rather than step back.
+    shown_ = std::max(shown_, std::min(1.0, (done_ + within * cost_) / planned_));
+    out.job = shown_;
+  } else {
+    out.job = -1.0;
+  }
   out.points = points_;
   return callback_(out);
 }

@@ -1,6 +1,7 @@
 // One progress figure for a whole render() job, which runs several renders (the pen estimate,
 // the coarse passes, the full-size ones, a final tour): each piece of work is announced with its
-// expected cost before it runs, and its stages' own fractions are mapped into it.
+// expected cost before it runs, and its stages' own fractions are mapped into it. The figure
+// never decreases.
 #pragma once
 
 #include <string>
@@ -32,6 +33,7 @@ class JobProgress {
   double done_ = 0.0;     // cost of the pieces finished
   double cost_ = 0.0;     // the current piece
   double first_share_ = 1.0;
+  double shown_ = 0.0;  // the job fraction last reported; it never decreases
   int points_ = 0;
 };
 

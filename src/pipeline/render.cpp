@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/job_progress.hpp"
+#include "pipeline/tone_curve.hpp"
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
@@ -40,77 +41,22 @@ void RenderOptions::validate() const {
 
 namespace {
 
+using detail::corrected;
+using detail::identity_lut;
+using detail::Lut;
+using detail::update_lut;
+
 // ---- Tone calibration -----------------------------------------------------------------------
 // Two corrections, both measured on the last render against the photo:
 // 1. global: the tone curve (coverage and photo blurred at the point spacing h, in bins of
 //    photo darkness) is inverted into a monotone curve d -> g(d) applied to the darkness
-//    before pre-processing, like a printer's linearisation;
+//    before pre-processing, like a printer's linearisation (tone_curve.hpp);
 // 2. local: what the curve cannot fix, such as overlaps where lines crowd or bridges across
 //    a small light area, is corrected by multiplying the stippling density by the residual
 //    ratio (target / rendered) at each pixel (blurred at 2h), divided by the mean ratio of
 //    its tone bin (the curve takes care of that part). Lines lay down ink ~ sqrt(density)
 //    (the paper's eq. 5; rectangle perimeters too), dots ~ density, so the ratio is raised to
 //    2 resp. 1, damped, and clamped per pass, because stipples move and overlaps saturate.
-// A monotone tone correction d -> g(d) on [0, 1], piecewise linear on a uniform grid.
-using Lut = std::vector<double>;
-constexpr int kLutSize = 257;
-constexpr double kLutMax = 3.0;  // the darkest input may get up to 3x darkness 1's stipples
-
-Lut identity_lut() {
-  Lut g(kLutSize);
-  for (int i = 0; i < kLutSize; ++i) g[i] = i / double(kLutSize - 1);
-  return g;
-}
-
-// Linear beyond d = 1 along the last segment (the inversion asks there for the darkest tones).
-double lookup(const Lut& g, double d) {
-  const double x = std::max(d, 0.0) * (kLutSize - 1);
-  const int i = std::min(static_cast<int>(x), kLutSize - 2);
-  return g[i] + (x - i) * (g[i + 1] - g[i]);
-}
-
-// g may exceed 1 (the darkest tones need more stipples than darkness 1 gets); stippling only
-// sees relative density, so the corrected darkness is divided by max(1, g(1)).
-DensityMap corrected(const DensityMap& dark, const Lut& g) {
-  const double top = std::max(1.0, g.back());
-  std::vector<double> v(dark.values().size());
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = lookup(g, dark.values()[i]) / top;
-  return DensityMap(dark.width(), dark.height(), std::move(v));
-}
-
-// g_new(d) = g(r^-1(d)) from a measured tone curve r (bins of target darkness): the input
-// that rendered as d last time. r is made monotone; beyond its dark end it is extended.
-Lut update_lut(const Lut& g, const std::vector<ToneBin>& curve) {
-  std::vector<std::pair<double, double>> r{{0.0, 0.0}};  // (target, rendered)
-  for (const ToneBin& b : curve) {
-    if (b.count < 16) continue;
-    r.emplace_back(b.target_mean, std::max(b.rendered_mean, r.back().second + 1e-6));
-  }
-  if (r.size() < 3) return g;
-  Lut out(kLutSize);
-  for (int i = 0; i < kLutSize; ++i) {
-    const double d = i / double(kLutSize - 1);
-    double t = r.back().first;
-    for (std::size_t k = 1; k < r.size(); ++k) {
-      if (d <= r[k].second) {
-        const double f = (d - r[k - 1].second) / (r[k].second - r[k - 1].second);
-        t = r[k - 1].first + f * (r[k].first - r[k - 1].first);
-        break;
-      }
-    }
-    if (d > r.back().second) {
-      // Darker than anything rendered: extend the curve with its last slope (at least 1/4).
-      const auto& [t1, r1] = r[r.size() - 2];
-      const auto& [t2, r2] = r.back();
-      const double slope = std::max(0.25, (r2 - r1) / std::max(1e-6, t2 - t1));
-      t = t2 + (d - r2) / slope;
-    }
-    out[i] = std::clamp(lookup(g, t), 0.0, kLutMax);
-  }
-  for (int i = 1; i < kLutSize; ++i) out[i] = std::max(out[i], out[i - 1]);
-  return out;
-}
-
 constexpr double kDamping = 0.75;
 constexpr double kMaxStep = 2.0;     // per pass the local factor moves by at most 2x either way
 constexpr double kFloor = 0.01;      // darkness added to both sides, so white stays defined
@@ -438,6 +384,9 @@ RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::s
 // n w^2), and the darkness itself.
 constexpr double kCoarsePoints = 10000.0;
 constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves too little
+// With a pen every pass solves the count, 2-3 renders each, so the reduced problem pays sooner
+// (A3 landscape, 0.5 mm pen, voronoi: ~30,000 points).
+constexpr double kMinPenReduction = 1.5;
 constexpr int kFullPasses = 1;
 
 // The full-size pass measures a preview: a shorter CCCVT (8 Lloyd iterations instead of 20, no
@@ -525,7 +474,7 @@ RenderResult best_render(Job& job, RenderOptions opts) {
   }
   job.progress.expect(n * job.final_tour_cost);
   const double reduction = n / kCoarsePoints;
-  if (reduction < kMinReduction || (passes == 0 && !pen)) {
+  if (reduction < (pen ? kMinPenReduction : kMinReduction) || (passes == 0 && !pen)) {
     job.progress.expect((passes + 1) * render_cost(opts, n));
     return calibrated_renders(job, opts, passes, "", cal);
   }

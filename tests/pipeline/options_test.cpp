@@ -74,12 +74,12 @@ TEST(RenderOptions, ThePenAndThePageAreResolvedOnce) {
 
 // Many points: the pen solve and the calibration run on a reduced problem first (~10,000
 // points, the pen wider), then the full-size render; the result must still carry the image's
-// ink with the real pen.
+// ink with the real pen. With a pen that pays from 1.5 x 10,000 points on.
 TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   const Image image = test::ramp_image(200, 200, 0.1, 0.9);
   RenderOptions o;
   o.connect.style = Style::kStipples;
-  o.plot.pen_width_mm = 0.22;  // 0.88 px dots at 0.25 mm per pixel: ~33,000 dots
+  o.plot.pen_width_mm = 0.28;  // 1.12 px dots at 0.25 mm per pixel: ~20,000 dots
   o.calibration.passes = 1;
   o.stipple.max_iterations = 8;
   bool coarse = false, preview = false;
@@ -96,11 +96,12 @@ TEST(RenderOptions, APenNeedingManyPointsIsSolvedCoarseToFine) {
   EXPECT_TRUE(preview) << "the full-size pass measured no preview";
   // The render returned is not the preview, which skips the Voronoi balancing (~5 % spread).
   EXPECT_LT(r.stipples.voronoi_spread, 0.01);
-  // The plan is corrected as the pen's count is found: the job's figure barely steps back.
-  EXPECT_LT(drop, 0.05);
+  // The plan is corrected as the pen's count is found; the job's figure never steps back.
+  EXPECT_EQ(drop, 0.0);
   EXPECT_NEAR(job, 1.0, 0.01);
-  EXPECT_GT(r.count, 25000);
-  EXPECT_NEAR(r.ink.width, 0.88, 1e-9);
+  EXPECT_GT(r.count, 15000);
+  EXPECT_LT(r.count, 30000);
+  EXPECT_NEAR(r.ink.width, 1.12, 1e-9);
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.02);
   EXPECT_EQ(r.drawing.dots.size(), static_cast<std::size_t>(r.count));
 }
@@ -161,7 +162,7 @@ TEST(RenderOptions, CoarseToFineTheKeptRenderGetsTheTourAskedFor) {
   const std::vector<std::string> tail(stages.end() - 4, stages.end());
   EXPECT_EQ(tail, (std::vector<std::string>{"stipple preview", "tour preview", "stipple final",
                                             "tour final"}));
-  EXPECT_LT(drop, 0.05);
+  EXPECT_EQ(drop, 0.0);
   EXPECT_NEAR(job, 1.0, 1e-9);
   expect_toured_as_asked(r, o.connect.tour);
   EXPECT_NEAR(r.ink.measured_ratio, 1.0, 0.01);
