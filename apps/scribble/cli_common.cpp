@@ -131,7 +131,8 @@ void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help
 
 void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads,
-                 "Stippling threads (default 0: one per core; the points do not depend on it)");
+                 "Threads for stippling and tours (default 0: one per core; the output does not "
+                 "depend on it)");
 }
 
 void finish_stdout() {

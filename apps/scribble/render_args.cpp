@@ -50,6 +50,7 @@ RenderOptions render_options(const RenderArgs& a, Format format) {
   ro.stipple.method = parse_stipple_method(a.method);
   ro.preprocessing.contrast = parse_contrast(a.contrast);
   ro.connect.tour.seed = ro.stipple.seed;
+  ro.connect.tour.threads = ro.stipple.threads;
   ro.ink.compensate = !a.no_compensate;
   ro.plot = plot_options(a.plot, format);
   ro.validate();

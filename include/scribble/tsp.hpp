@@ -29,6 +29,9 @@ struct TourOptions {
   // time_limit is only a cap. In [0, 1e6]; 0 = no count from the points.
   double kicks_per_point = 0.0;
   std::uint64_t seed = 1;
+  // Worker threads (0 = one per core): from 50,000 cities the kicks run on two halves of the
+  // instance at once (docs/tsp.md). The tour does not depend on it.
+  int threads = 0;
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;
 };

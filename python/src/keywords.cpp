@@ -124,7 +124,7 @@ constexpr std::array<Keyword, 46> kKeywords{{
   {"iterations", kStipple, "max_iterations", [](Args& a, std::string_view k, const py::handle& v) {
      a.render.stipple.max_iterations = small_integer(k, v); }},
   {"threads", kStipple, "threads", [](Args& a, std::string_view k, const py::handle& v) {
-     a.render.stipple.threads = small_integer(k, v); }},
+     a.render.stipple.threads = a.render.connect.tour.threads = small_integer(k, v); }},
   {"seed", kStipple | kTour, "seed", [](Args& a, std::string_view k, const py::handle& v) {
      a.render.stipple.seed = a.render.connect.tour.seed = seed(k, v); }},
   {"time", kTour, "time_limit", [](Args& a, std::string_view k, const py::handle& v) {

@@ -41,6 +41,10 @@ class LinKernighan {
 
   // Marks every city dirty (in tour order).
   void push_all();
+  // Marks these cities dirty (in the order given).
+  void push_cities(const std::vector<int>& cities) {
+    for (int c : cities) push(c);
+  }
   // Improves until no dirty city has an improving move. Calls `tick` every 4096 cities
   // examined (for progress and cancellation).
   template <class Tick>

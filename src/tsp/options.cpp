@@ -1,6 +1,8 @@
 #include <cmath>
+#include <string>
 
 #include "scribble/error.hpp"
+#include "scribble/limits.hpp"
 #include "scribble/tsp.hpp"
 
 namespace scribble {
@@ -12,6 +14,11 @@ void TourOptions::validate() const {
   if (max_kicks < -1) throw OptionError("max_kicks", "must be -1 (no limit) or a count >= 0");
   if (!(kicks_per_point >= 0.0) || kicks_per_point > 1e6) {
     throw OptionError("kicks_per_point", "must be a number in [0, 1e6]");
+  }
+  if (threads < 0 || threads > limits::kMaxThreads) {
+    throw OptionError("threads", "must be 0 (one per core).." +
+                                     std::to_string(limits::kMaxThreads) + ", got " +
+                                     std::to_string(threads));
   }
 }
 

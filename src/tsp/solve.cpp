@@ -10,6 +10,7 @@
 // chained_lin_kernighan(), is its named steps (candidate_lists, greedy_tour,
 // first_local_search, kick_schedule), so another solver can be added beside it.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "scribble/error.hpp"
 #include "scribble/tsp.hpp"
 #include "tsp/construct.hpp"
@@ -185,7 +187,8 @@ double first_local_search(detail::LinKernighan& search, int n, const ProgressCal
 // step. Stops after `max_kicks` kicks (unless < 0) or when the time since `start` exceeds
 // options.time_limit; reports progress 0.2..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
-                           std::int64_t max_kicks, std::chrono::steady_clock::time_point start) {
+                           std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
+                           const std::atomic<bool>* stop = nullptr) {
   const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
@@ -198,6 +201,7 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
     const double elapsed = seconds_since(start);
     if (elapsed >= options.time_limit) break;
     if ((kicks & 255) == 0) {
+      if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
       double f = options.time_limit > 0.0 ? elapsed / options.time_limit : 1.0;
       if (max_kicks > 0) {
         f = std::max(f, static_cast<double>(kicks) / static_cast<double>(max_kicks));
@@ -224,6 +228,142 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
   return kicks;
 }
 
+// ---- Kicks on two halves at once -----------------------------------------------------------
+// From kSplitCities cities the kick phase runs on two halves of the instance, one thread each:
+// the cities split at the median x (ties by y, then number), each half's cities taken in the
+// order of the tour and solved as a tour of their own (a local search that mends the cut,
+// then the half's share of the kicks, a seed each); the two cycles are then joined by the
+// cheapest exchange of one edge each among candidate pairs across the cut, and the cities with
+// a candidate across it are searched again. The tour does not depend on the thread count.
+constexpr int kSplitCities = 50000;
+
+struct Half {
+  std::vector<int> cities;  // in tour order (the caller's numbering)
+  std::vector<int> order;   // the half's tour after its kicks, the caller's numbering
+  std::int64_t kicks = 0;
+};
+
+int probe_limit(int n) {
+  return static_cast<int>(
+      std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
+}
+
+void kick_half(Half& half, const std::vector<Point>& points, MetricKind kind, double eps,
+               const TourOptions& options, std::int64_t max_kicks,
+               std::chrono::steady_clock::time_point start, const std::atomic<bool>& stop) {
+  const int m = static_cast<int>(half.cities.size());
+  std::vector<Point> sub(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) sub[i] = points[half.cities[i]];
+  const Metric d(kind, sub);
+  const Candidates c = candidate_lists(sub, d);
+  std::vector<int> identity(static_cast<std::size_t>(m));
+  std::iota(identity.begin(), identity.end(), 0);
+  detail::LinKernighan search(d, identity, c.nbr, c.k, eps, probe_limit(m));
+  search.push_all();
+  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
+  search.run([&](std::size_t) {
+    if (stop.load(std::memory_order_relaxed)) throw Cancelled();
+  });
+  half.kicks = kick_schedule(search, m, options, max_kicks, start, &stop);
+  half.order = search.order();
+  for (int& city : half.order) city = half.cities[city];
+}
+
+// The two halves' cycles as one tour, joined where one edge of each is exchanged for two
+// across the cut at the least cost (candidate pairs only).
+std::vector<int> join_halves(const Half& a, const Half& b, const Metric& d,
+                             const Candidates& candidates, const std::vector<std::uint8_t>& side) {
+  std::vector<int> pos(side.size());
+  for (const Half* h : {&a, &b}) {
+    for (std::size_t i = 0; i < h->order.size(); ++i) pos[h->order[i]] = static_cast<int>(i);
+  }
+  auto step = [&](const Half& h, int c, int dir) {
+    const int m = static_cast<int>(h.order.size());
+    return h.order[(pos[c] + dir + m) % m];
+  };
+  // Exchange (x, x') of a and (y, y') of b for (x, y) and (x', y').
+  int x = a.order[0], xd = 1, y = b.order[0], yd = 1;
+  double best = INFINITY;
+  for (int c : a.order) {
+    const int* row = candidates.nbr.data() + static_cast<std::size_t>(c) * candidates.k;
+    for (int s = 0; s < candidates.k; ++s) {
+      const int e = row[s];
+      if (e < 0 || side[e] != 1) continue;
+      for (int cd : {1, -1}) {
+        for (int ed : {1, -1}) {
+          const int c2 = step(a, c, cd), e2 = step(b, e, ed);
+          const double delta = d(c, e) + d(c2, e2) - d(c, c2) - d(e, e2);
+          if (delta < best) best = delta, x = c, xd = cd, y = e, yd = ed;
+        }
+      }
+    }
+  }
+  // x' ... x (all of a, away from x), then y ... y' (all of b, away from y'); y' -> x' closes.
+  std::vector<int> order;
+  order.reserve(a.order.size() + b.order.size());
+  int c = step(a, x, xd);
+  for (std::size_t i = 0; i < a.order.size(); ++i, c = step(a, c, xd)) order.push_back(c);
+  c = y;
+  for (std::size_t i = 0; i < b.order.size(); ++i, c = step(b, c, -yd)) order.push_back(c);
+  return order;
+}
+
+// The kick phase on two halves (see above), from the tour `order` after the first local
+// search; returns the joined, re-searched tour and sets `kicks`.
+std::vector<int> split_kicks(const std::vector<int>& order, const std::vector<Point>& points,
+                             const Metric& d, const Candidates& candidates, double eps,
+                             const TourOptions& options, std::int64_t max_kicks,
+                             std::chrono::steady_clock::time_point start, std::int64_t& kicks) {
+  const int n = static_cast<int>(order.size());
+  std::vector<int> by_x(static_cast<std::size_t>(n));
+  std::iota(by_x.begin(), by_x.end(), 0);
+  std::nth_element(by_x.begin(), by_x.begin() + n / 2, by_x.end(), [&](int i, int j) {
+    const Point &p = points[i], &q = points[j];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    return i < j;
+  });
+  std::vector<std::uint8_t> side(static_cast<std::size_t>(n), 1);
+  for (int i = 0; i < n / 2; ++i) side[by_x[i]] = 0;
+  Half halves[2];
+  for (int c : order) halves[side[c]].cities.push_back(c);
+  const std::int64_t share =
+      max_kicks < 0 ? -1 : max_kicks * static_cast<std::int64_t>(halves[0].cities.size()) / n;
+  const std::int64_t budgets[2] = {share, max_kicks < 0 ? -1 : max_kicks - share};
+  std::atomic<bool> stop{false};
+  detail::parallel_chunks(
+      2, detail::thread_count(options.threads, 2), [&](int, std::size_t begin, std::size_t end) {
+        for (std::size_t h = begin; h < end; ++h) {
+          TourOptions o = options;
+          o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
+          if (h != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
+          try {
+            kick_half(halves[h], points, d.kind(), eps, o, budgets[h], start, stop);
+          } catch (...) {
+            stop = true;  // the other half stops too
+            throw;
+          }
+        }
+      });
+  kicks = halves[0].kicks + halves[1].kicks;
+  std::vector<int> seam;
+  for (int c = 0; c < n; ++c) {
+    const int* row = candidates.nbr.data() + static_cast<std::size_t>(c) * candidates.k;
+    for (int s = 0; s < candidates.k; ++s) {
+      if (row[s] >= 0 && side[row[s]] != side[c]) {
+        seam.push_back(c);
+        break;
+      }
+    }
+  }
+  detail::LinKernighan joined(d, join_halves(halves[0], halves[1], d, candidates, side),
+                              candidates.nbr, candidates.k, eps, probe_limit(n));
+  joined.push_cities(seam);
+  joined.set_search(true, kInitBreadth[0], kInitBreadth[1]);
+  joined.run([](std::size_t) {});
+  return joined.order();
+}
+
 // The heuristic solver, for more than kExactMaxCities distinct points: candidates ->
 // greedy construction (step 2) -> first local search -> kick schedule, on the cities
 // renumbered in greedy-tour order (mapped back at the end), then the uncrossing pass
@@ -243,16 +383,19 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
   const Metric dl(d.kind(), r.points);
   std::vector<int> identity(static_cast<std::size_t>(n));
   std::iota(identity.begin(), identity.end(), 0);
-  const int max_probe = static_cast<int>(
-      std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
-  detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, smallest_gain(points, d),
-                              max_probe);
+  const double eps = smallest_gain(points, d);
+  detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
   // Kicks draw their cities in the original numbering, so tours do not depend on it.
   search.set_kick_cities(std::move(r.inverse));
   result.initial_length = first_local_search(search, n, options.progress);
-  result.kicks = kick_schedule(search, n, options, max_kicks, start);
-
-  std::vector<int> order = search.order();
+  std::vector<int> order;
+  if (n >= kSplitCities && max_kicks != 0) {
+    order = split_kicks(search.order(), r.points, dl, candidates, eps, options, max_kicks, start,
+                        result.kicks);
+  } else {
+    result.kicks = kick_schedule(search, n, options, max_kicks, start);
+    order = search.order();
+  }
   for (int& c : order) c = r.label[c];
   if (d.kind() == MetricKind::euclid) {
     detail::ArrayTour tour(order);
