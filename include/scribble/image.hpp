@@ -18,12 +18,16 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<float> grey;  // width * height
+  // Empty, or 3 per pixel (R, G, B): the decoded sRGB colour composited on white, before the
+  // luma that `grey` holds (kept with LoadOptions::keep_colour for colour separation).
+  std::vector<float> rgb;
 
   float at(int x, int y) const { return grey[static_cast<std::size_t>(y) * width + x]; }
 };
 
 struct LoadOptions {
   std::size_t max_pixels = kDefaultMaxPixels;  // refuse larger images with a clear error
+  bool keep_colour = false;                    // also fill Image::rgb (3 floats more per pixel)
 };
 
 // Decodes PNG (1-16 bit, grey/RGB/palette, alpha composited on white), JPEG, or PNM
@@ -44,6 +48,10 @@ Image image_from_samples(std::span<const float> samples, int width, int height, 
 
 // The built-in sample photograph (camera.png, CC0, see data/LICENSES.md).
 Image sample_image(const LoadOptions& options = {});
+
+// Writes an 8-bit RGB PNG (3 values per pixel), atomically; `path` "-" writes to stdout.
+void write_rgb_png(const std::vector<std::uint8_t>& rgb8, int width, int height,
+                   const std::string& path);
 
 // Writes an 8-bit grey PNG (values rounded from `grey`), atomically (temp file + rename).
 // `path` "-" writes to stdout.

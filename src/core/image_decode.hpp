@@ -18,8 +18,9 @@ inline double rec601_luma(double r, double g, double b) {
   return 0.299 * r + 0.587 * g + 0.114 * b;
 }
 
-// Composites 8-bit RGBA on white and converts to Rec. 601 luma in [0, 1].
-Image rgba_to_image(const std::uint8_t* rgba, int width, int height);
+// Composites 8-bit RGBA on white and converts to Rec. 601 luma in [0, 1] (and keeps the colour
+// with options.keep_colour).
+Image rgba_to_image(const std::uint8_t* rgba, int width, int height, const LoadOptions& options);
 
 Image decode_png(const std::uint8_t* data, std::size_t size, const std::string& name,
                  const LoadOptions& options);

@@ -98,7 +98,7 @@ Image decode_jpeg(const std::uint8_t* data, std::size_t size, const std::string&
   const bool ok = read_pixels(d, rgba.data(), line.data());
   jpeg_destroy_decompress(&d.cinfo);
   if (!ok) throw Error(name, std::string("corrupt JPEG: ") + d.message);
-  return rgba_to_image(rgba.data(), static_cast<int>(w), static_cast<int>(h));
+  return rgba_to_image(rgba.data(), static_cast<int>(w), static_cast<int>(h), options);
 }
 
 }  // namespace scribble::detail

@@ -24,16 +24,23 @@ void check_image_size(std::uint64_t width, std::uint64_t height, const std::stri
   }
 }
 
-Image rgba_to_image(const std::uint8_t* rgba, int width, int height) {
+Image rgba_to_image(const std::uint8_t* rgba, int width, int height, const LoadOptions& options) {
   Image img;
   img.width = width;
   img.height = height;
   img.grey.resize(static_cast<std::size_t>(width) * height);
+  if (options.keep_colour) img.rgb.resize(3 * img.grey.size());
   for (std::size_t i = 0; i < img.grey.size(); ++i) {
     const std::uint8_t* p = rgba + 4 * i;
     const double luma = rec601_luma(p[0], p[1], p[2]);
     const double a = p[3] / 255.0;
-    img.grey[i] = static_cast<float>((a * luma + (1.0 - a) * 255.0) / 255.0);  // on white
+    auto on_white = [a](double v) {
+      return static_cast<float>((a * v + (1.0 - a) * 255.0) / 255.0);
+    };
+    img.grey[i] = on_white(luma);
+    if (options.keep_colour) {
+      for (int c = 0; c < 3; ++c) img.rgb[3 * i + c] = on_white(p[c]);
+    }
   }
   return img;
 }
@@ -103,17 +110,22 @@ Image image_from_samples(std::span<const float> samples, int width, int height, 
   img.width = width;
   img.height = height;
   img.grey.resize(pixels);
+  const bool colour = channels >= 3;
+  if (colour && options.keep_colour) img.rgb.resize(3 * pixels);
   for (std::size_t i = 0; i < pixels; ++i) {
     const float* p = samples.data() + c * i;
     for (std::size_t k = 0; k < c; ++k) {
       if (!std::isfinite(p[k])) throw Error(name, "a sample is not a finite number");
     }
     auto at = [&](std::size_t k) { return std::clamp(static_cast<double>(p[k]), 0.0, 1.0); };
-    const bool colour = channels >= 3;
     const double luma = colour ? detail::rec601_luma(at(0), at(1), at(2)) : at(0);
     const bool alpha = channels == 2 || channels == 4;
     const double a = alpha ? at(c - 1) : 1.0;
     img.grey[i] = static_cast<float>(a * luma + (1.0 - a));  // on white
+    if (!img.rgb.empty()) {
+      for (std::size_t k = 0; k < 3; ++k)
+        img.rgb[3 * i + k] = static_cast<float>(a * at(k) + (1.0 - a));
+    }
   }
   return img;
 }

@@ -35,15 +35,19 @@ Image decode_png(const std::uint8_t* data, std::size_t size, const std::string& 
   if (!png_image_finish_read(&img, nullptr, rgba.data(), 0, nullptr)) {
     throw Error(name, std::string("corrupt PNG: ") + img.message);
   }
-  return rgba_to_image(rgba.data(), static_cast<int>(img.width), static_cast<int>(img.height));
+  return rgba_to_image(rgba.data(), static_cast<int>(img.width), static_cast<int>(img.height),
+                       options);
 }
 
 }  // namespace detail
 
-void write_grey_png(const std::vector<std::uint8_t>& grey8, int width, int height,
-                    const std::string& path) {
+namespace {
+
+void write_png(const std::vector<std::uint8_t>& samples, int width, int height, int channels,
+               const std::string& path) {
   if (width <= 0 || height <= 0 ||
-      grey8.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+      samples.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                            static_cast<std::size_t>(channels)) {
     throw Error(path, "image size does not match its pixels");
   }
   png_image img;
@@ -51,17 +55,29 @@ void write_grey_png(const std::vector<std::uint8_t>& grey8, int width, int heigh
   img.version = PNG_IMAGE_VERSION;
   img.width = static_cast<png_uint_32>(width);
   img.height = static_cast<png_uint_32>(height);
-  img.format = PNG_FORMAT_GRAY;
+  img.format = channels == 3 ? PNG_FORMAT_RGB : PNG_FORMAT_GRAY;
   png_alloc_size_t size = 0;
-  if (!png_image_write_to_memory(&img, nullptr, &size, 0, grey8.data(), 0, nullptr)) {
+  if (!png_image_write_to_memory(&img, nullptr, &size, 0, samples.data(), 0, nullptr)) {
     throw Error(path, std::string("cannot encode PNG: ") + img.message);
   }
   std::string bytes(size, '\0');
-  if (!png_image_write_to_memory(&img, bytes.data(), &size, 0, grey8.data(), 0, nullptr)) {
+  if (!png_image_write_to_memory(&img, bytes.data(), &size, 0, samples.data(), 0, nullptr)) {
     throw Error(path, std::string("cannot encode PNG: ") + img.message);
   }
   bytes.resize(size);
   detail::write_output(path, bytes);
+}
+
+}  // namespace
+
+void write_grey_png(const std::vector<std::uint8_t>& grey8, int width, int height,
+                    const std::string& path) {
+  write_png(grey8, width, height, 1, path);
+}
+
+void write_rgb_png(const std::vector<std::uint8_t>& rgb8, int width, int height,
+                   const std::string& path) {
+  write_png(rgb8, width, height, 3, path);
 }
 
 }  // namespace scribble

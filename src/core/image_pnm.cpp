@@ -96,6 +96,7 @@ Image decode_pnm(const std::uint8_t* data, std::size_t size, const std::string& 
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   img.grey.resize(w * h);
+  if (channels == 3 && options.keep_colour) img.rgb.resize(3 * w * h);
   const double scale = 1.0 / static_cast<double>(maxval);
   std::vector<double> rgb(3);
   for (std::size_t y = 0; y < h; ++y) {
@@ -122,6 +123,9 @@ Image decode_pnm(const std::uint8_t* data, std::size_t size, const std::string& 
         }
         value = channels == 1 ? static_cast<float>(rgb[0])
                               : static_cast<float>(rec601_luma(rgb[0], rgb[1], rgb[2]));
+        if (!img.rgb.empty()) {
+          for (int c = 0; c < 3; ++c) img.rgb[3 * (y * w + x) + c] = static_cast<float>(rgb[c]);
+        }
       }
       img.grey[y * w + x] = value;
     }

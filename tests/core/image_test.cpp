@@ -55,6 +55,32 @@ TEST(ImageTest, PngRgbUsesRec601Luma) {
   EXPECT_NEAR(img.at(2, 0), 0.114, 0.005);
 }
 
+TEST(ImageTest, KeepColourHoldsTheCompositedRgb) {
+  LoadOptions keep;
+  keep.keep_colour = true;
+  const Bytes png =
+      encode_png(2, 1, PNG_COLOR_TYPE_RGB_ALPHA, 8, {255, 0, 0, 255, 0, 0, 255, 0}, {}, {});
+  EXPECT_TRUE(decode_image(png, "t").rgb.empty());  // only when asked
+  const Image img = decode_image(png, "t", keep);
+  ASSERT_EQ(img.rgb.size(), 6u);
+  EXPECT_NEAR(img.rgb[0], 1.0, 1e-6);  // opaque red
+  EXPECT_NEAR(img.rgb[1], 0.0, 1e-6);
+  EXPECT_NEAR(img.rgb[3], 1.0, 1e-6);  // transparent blue is white
+  EXPECT_NEAR(img.rgb[5], 1.0, 1e-6);
+  EXPECT_NEAR(img.at(0, 0), 0.299, 0.005);  // the grey is unchanged
+  const Image jpeg = decode_image(encode_jpeg(1, 1, 3, {0, 0, 255}), "t", keep);
+  ASSERT_EQ(jpeg.rgb.size(), 3u);
+  EXPECT_GT(jpeg.rgb[2], 0.9);
+  const Image p6 = decode_image(text("P3 1 1 255 0 255 0\n"), "t", keep);
+  ASSERT_EQ(p6.rgb.size(), 3u);
+  EXPECT_NEAR(p6.rgb[1], 1.0, 1e-6);
+  EXPECT_TRUE(decode_image(text("P2 1 1 255 7\n"), "t", keep).rgb.empty());  // grey stays grey
+  const std::vector<float> samples = {0.f, 0.5f, 1.f};
+  const Image mem = image_from_samples(samples, 1, 1, 3, "m", keep);
+  ASSERT_EQ(mem.rgb.size(), 3u);
+  EXPECT_NEAR(mem.rgb[1], 0.5, 1e-6);
+}
+
 TEST(ImageTest, PngAlphaCompositesOnWhite) {
   // Black at alpha 0 is white; black at alpha 128 is ~half grey; opaque black stays black.
   const Image img = decode_image(
