@@ -54,22 +54,25 @@ embed_file(${PROJECT_SOURCE_DIR}/data/camera.png ${PROJECT_BINARY_DIR}/generated
 scribble_stage(core PRIVATE_DEPS PNG::PNG JPEG::JPEG)
 target_sources(scribble_core PRIVATE ${PROJECT_BINARY_DIR}/generated/sample_camera.cpp)
 scribble_stage(geometry PUBLIC_DEPS scribble_core PRIVATE_DEPS CGAL::CGAL)
+scribble_stage(colour PUBLIC_DEPS scribble_core)
 scribble_stage(stipple PUBLIC_DEPS scribble_core
                PRIVATE_DEPS scribble_geometry CGAL::CGAL Eigen3::Eigen Threads::Threads)
 scribble_stage(tsp PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(connect PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry scribble_tsp)
-scribble_stage(output PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_plot PkgConfig::CAIRO)
-scribble_stage(evaluate PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_output scribble_geometry)
+scribble_stage(output PUBLIC_DEPS scribble_core scribble_colour
+               PRIVATE_DEPS scribble_plot PkgConfig::CAIRO)
+scribble_stage(evaluate PUBLIC_DEPS scribble_core scribble_colour
+               PRIVATE_DEPS scribble_output scribble_geometry)
 scribble_stage(rd PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
 scribble_stage(plot PUBLIC_DEPS scribble_core PRIVATE_DEPS scribble_geometry)
-scribble_stage(pipeline PUBLIC_DEPS scribble_core
+scribble_stage(pipeline PUBLIC_DEPS scribble_core scribble_colour
                PRIVATE_DEPS scribble_stipple scribble_connect scribble_rd scribble_output
                             scribble_evaluate)
 
 add_library(scribble INTERFACE)
-target_link_libraries(scribble INTERFACE scribble_core scribble_geometry scribble_stipple
-                      scribble_tsp scribble_connect scribble_output scribble_evaluate
-                      scribble_rd scribble_plot scribble_pipeline)
+target_link_libraries(scribble INTERFACE scribble_core scribble_colour scribble_geometry
+                      scribble_stipple scribble_tsp scribble_connect scribble_output
+                      scribble_evaluate scribble_rd scribble_plot scribble_pipeline)
 
 # The CLI's commands and its flags -> options mapping (apps/scribble/), shared with the studio.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/scribble/*.cpp)

@@ -12,6 +12,7 @@ inline constexpr std::size_t kImageFileBytes = std::size_t{1} << 30;   // 1 GiB
 inline constexpr std::size_t kPointFileBytes = std::size_t{2} << 30;   // 2 GiB
 inline constexpr std::size_t kTsplibFileBytes = std::size_t{2} << 30;  // 2 GiB
 inline constexpr std::size_t kSvgFileBytes = std::size_t{64} << 20;    // 64 MiB
+inline constexpr std::size_t kPenFileBytes = std::size_t{1} << 20;     // 1 MiB
 
 // Points in a point file, stipples, TSPLIB nodes, rectangles.
 inline constexpr std::size_t kMaxPoints = 50'000'000;
