@@ -6,9 +6,11 @@
 #include <string_view>
 #include <vector>
 
+#include "scribble/colour.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/gcode.hpp"
 #include "scribble/plot.hpp"
+#include "scribble/raster.hpp"
 #include "scribble/units.hpp"
 
 namespace scribble {
@@ -70,6 +72,34 @@ void write_drawing(const Drawing& drawing, const std::string& path,
 // The bytes write_drawing writes for a vector format (SVG, EPS, PDF, HPGL, G-code) in memory,
 // after the same checks. Throws Error("png", ...) for PNG.
 std::string encode_drawing(const Drawing& drawing, Format format, const WriteOptions& options = {});
+
+// One pen's drawing among several in one frame (a colour render's layers).
+struct InkLayer {
+  Drawing drawing;  // every layer of a file has the same width and height
+  Pen pen;
+};
+
+// Writes the pens' layers as one file, in order: SVG with one numbered layer per pen ("<k>
+// <pen name>", stroke and fill the pen's colour, mix-blend-mode: multiply so screens show the
+// overprint), PDF and PNG composited with the multiply model (each pen's coverage c filters
+// the light below it by 1 - c (1 - pen colour) in linear light), HPGL and G-code with a pen
+// change (SP<k> / park + M0) per layer and each pen's dots drawn as pen taps in its layer.
+// WriteOptions::pen_name is not used. Throws Error for EPS, for no layers, for layers of
+// different frames, and as write_drawing.
+void write_layers(const std::vector<InkLayer>& layers, const std::string& path, Format format,
+                  const WriteOptions& options = {});
+// The bytes write_layers writes for a vector format; Error("png", ...) for PNG.
+std::string encode_layers(const std::vector<InkLayer>& layers, Format format,
+                          const WriteOptions& options = {});
+// Linear-light RGB reflectance, 3 floats per pixel (1 = paper white).
+struct ColourRaster {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+  std::vector<double> ink;  // per layer: its coverage summed over the grid, pixel^2
+};
+// The layers rasterised (rasterize() with `raster`, the same grid for every layer) and composited
+// under the multiply model: what PNG previews show and colour evaluation measures.
+ColourRaster composite(const std::vector<InkLayer>& layers, const RasterOptions& raster);
 
 // Throws OptionError("dpi") unless `dpi` is a PNG resolution in limits::kMinDpi..kMaxDpi pixels
 // per inch (front ends check a given --dpi / dpi= with it before any work).

@@ -54,12 +54,21 @@ void append_path_data(std::string& s, const std::vector<Polyline>& lines, int de
   }
 }
 
-std::string svg(const Drawing& d, const WriteOptions& o) {
+}  // namespace
+
+namespace detail {
+
+std::string svg_document(const Drawing& d, const std::vector<SvgPen>& pens, const WriteOptions& o) {
   const double wmm = width_mm_of(d, o);
   const double hmm = d.width > 0 ? wmm * d.height / d.width : 0.0;
   const int dec = decimals_for(d);
   std::string s;
-  s.reserve(256 + 16 * (segment_count(d) + d.lines.size() + 3 * d.dots.size()));
+  std::size_t size = 256;
+  for (const SvgPen& pen : pens) {
+    const Drawing& p = *pen.drawing;
+    size += 16 * (segment_count(p) + p.lines.size() + 3 * p.dots.size()) + 256;
+  }
+  s.reserve(size);
   const LengthUnitInfo& unit = unit_info(o.svg_unit);
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
@@ -84,30 +93,33 @@ std::string svg(const Drawing& d, const WriteOptions& o) {
   s += ">\n";
   // One numbered Inkscape layer (one pen) per group, all its strokes in one <path>.
   int number = 0;
-  auto open_layer = [&](const std::string& name) {
+  auto open_layer = [&](const std::string& name, const SvgPen& pen) {
     ++number;
     s += "<g inkscape:groupmode=\"layer\" id=\"layer" + std::to_string(number) +
          "\" inkscape:label=\"" + std::to_string(number) + " " + name + "\"";
+    if (pen.multiply) s += " style=\"mix-blend-mode:multiply\"";
   };
-  for (const Drawing& layer : split_layers(d, o.layer_split_length)) {
-    if (layer.lines.empty()) continue;
-    open_layer(o.pen_name);
-    s += ">\n<path fill=\"none\" stroke=\"black\" stroke-width=\"";
-    append_number(s, d.line_width, 6);
-    s += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
-    append_path_data(s, layer.lines, dec);
-    s += "\"/>\n</g>\n";
-  }
-  if (!d.dots.empty()) {
-    open_layer("dots");
-    s += " fill=\"black\" stroke=\"none\">\n";
-    for (const Point& p : d.dots) {
+  for (const SvgPen& pen : pens) {
+    const Drawing& p = *pen.drawing;
+    for (const Drawing& layer : split_layers(p, o.layer_split_length)) {
+      if (layer.lines.empty()) continue;
+      open_layer(pen.name, pen);
+      s += ">\n<path fill=\"none\" stroke=\"" + pen.colour + "\" stroke-width=\"";
+      append_number(s, p.line_width, 6);
+      s += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
+      append_path_data(s, layer.lines, dec);
+      s += "\"/>\n</g>\n";
+    }
+    if (p.dots.empty()) continue;
+    open_layer(pen.dots_name, pen);
+    s += " fill=\"" + pen.colour + "\" stroke=\"none\">\n";
+    for (const Point& q : p.dots) {
       s += "<circle cx=\"";
-      append_number(s, p.x, dec);
+      append_number(s, q.x, dec);
       s += "\" cy=\"";
-      append_number(s, p.y, dec);
+      append_number(s, q.y, dec);
       s += "\" r=\"";
-      append_number(s, d.dot_diameter / 2.0, 4);
+      append_number(s, p.dot_diameter / 2.0, 4);
       s += "\"/>\n";
     }
     s += "</g>\n";
@@ -116,8 +128,9 @@ std::string svg(const Drawing& d, const WriteOptions& o) {
   return s;
 }
 
-// HPGL (plotter units of 0.025 mm, y up): PU/PD per stroke, SP<k> per layer.
-std::string hpgl(const Drawing& d, const WriteOptions& o) {
+// HPGL (plotter units of 0.025 mm, y up): PU/PD per stroke, SP<k> per layer, then `dots`.
+std::string hpgl_document(const Drawing& d, const std::vector<Drawing>& layers,
+                          const std::vector<Point>& dots, const WriteOptions& o) {
   const double mm = width_mm_of(d, o) / d.width;
   auto unit = [&](double v) {
     const double u = std::round(v * mm * 40.0);
@@ -126,7 +139,6 @@ std::string hpgl(const Drawing& d, const WriteOptions& o) {
     return std::to_string(static_cast<long>(u));
   };
   std::string s = "IN;\n";
-  const std::vector<Drawing> layers = split_layers(d, o.layer_split_length);
   for (std::size_t k = 0; k < layers.size(); ++k) {
     s += "SP" + std::to_string(k + 1) + ";\n";
     for (const Polyline& l : layers[k].lines) {
@@ -141,11 +153,25 @@ std::string hpgl(const Drawing& d, const WriteOptions& o) {
       s += ";\n";
     }
   }
-  for (const Point& p : d.dots) {
+  for (const Point& p : dots) {
     s += "PU" + unit(p.x) + "," + unit(d.height - p.y) + ";PD;\n";
   }
   s += "PU;SP0;\n";
   return s;
+}
+
+double width_mm(const Drawing& d, const WriteOptions& o) { return width_mm_of(d, o); }
+
+}  // namespace detail
+
+namespace {
+
+std::string svg(const Drawing& d, const WriteOptions& o) {
+  return detail::svg_document(d, {{&d, o.pen_name, "dots", "black", false}}, o);
+}
+
+std::string hpgl(const Drawing& d, const WriteOptions& o) {
+  return detail::hpgl_document(d, split_layers(d, o.layer_split_length), d.dots, o);
 }
 
 std::string gcode(const Drawing& d, const WriteOptions& o) {
@@ -256,6 +282,10 @@ void png(const Drawing& d, const std::string& path, const WriteOptions& o) {
 
 bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
+}  // namespace
+
+namespace detail {
+
 // Non-finite values would reach the file as "inf"/"nan", which no format can hold.
 void check_drawing(const Drawing& d, const std::string& path) {
   if (!(d.width > 0) || !(d.height > 0) || !std::isfinite(d.width) || !std::isfinite(d.height)) {
@@ -274,6 +304,10 @@ void check_drawing(const Drawing& d, const std::string& path) {
     throw Error(path, "drawing has a non-finite coordinate");
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // Printable, and nothing that XML would read as markup.
 bool plain_name(const std::string& s) {
@@ -345,7 +379,7 @@ namespace detail {
 std::string encode_vector(const Drawing& d, Format format, const WriteOptions& o,
                           const std::string& name) {
   o.validate();
-  check_drawing(d, name);
+  detail::check_drawing(d, name);
   switch (format) {
     case Format::kSvg:
       return svg(d, o);
@@ -370,7 +404,7 @@ void write_drawing(const Drawing& d, const std::string& path, Format format,
   if (format != Format::kPng)
     return detail::write_output(path, detail::encode_vector(d, format, o, path));
   o.validate();
-  check_drawing(d, path);
+  detail::check_drawing(d, path);
   png(d, path, o);
 }
 
