@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "scribble/colour.hpp"
 #include "scribble/connect.hpp"
 #include "scribble/density.hpp"
 #include "scribble/drawing.hpp"
@@ -96,6 +97,38 @@ struct RenderResult {
 };
 
 RenderResult render(const Image& image, const RenderOptions& options);
+
+// A colour render's pens and how their coverage is found (docs/colour.md).
+struct ColourOptions {
+  std::vector<Pen> pens;  // 1..kMaxPens, each one layer
+  SeparationOptions separation;
+  void validate() const;  // OptionError("pens", ...) or as SeparationOptions::validate
+};
+
+// One pen's layer of a colour render.
+struct PenRender {
+  Pen pen;
+  double target_ink = 0.0;  // sum of the pen's coverage map, pixel^2
+  bool drawn = false;       // false: the pen has (almost) no ink here and its layer is empty
+  RenderResult render;      // the grey pipeline on the pen's coverage (when drawn)
+};
+
+struct ColourRenderResult {
+  Separation separation;
+  std::vector<PenRender> pens;  // in the order of ColourOptions::pens
+};
+
+// Separates `image` (its rgb; a grey image is neutral) into one coverage map per pen and
+// renders each with render(): options.stipple.count is shared among the pens by their ink (a
+// pen's width, Pen::width_mm, else options.plot.pen_width_mm, solves its count instead), equal
+// ink and the calibration passes hold per pen, and pen k uses seed + k * 7919 for stipples and
+// tour, so the layers' nets do not align. A pen with under 1/2000 of the ink, or fewer than
+// kMinPenPoints points, is not drawn. Throws as render() and ColourOptions::validate; Error
+// ("image", ...) when no pen has ink. Progress: each pen's render reports as render() does,
+// its stage prefixed "<pen name> ", its job fraction scaled into the whole job's.
+ColourRenderResult render_colour(const Image& image, const ColourOptions& colour,
+                                 const RenderOptions& options);
+constexpr int kMinPenPoints = 16;
 
 // Rough peak memory (bytes) of render() or stipple() on a width x height image with `points`
 // points: ~150 bytes per pixel (density maps, prefix sums, coverage, calibration fields;

@@ -1,0 +1,92 @@
+// render_colour(): separation into one coverage map per pen, then the grey pipeline per pen
+// (pre-processing, CCCVT, the style, equal ink and calibration against that pen's coverage).
+// Sharing the count by ink keeps the point spacing per unit of ink the same for every pen.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "scribble/error.hpp"
+#include "scribble/pipeline.hpp"
+
+namespace scribble {
+
+void ColourOptions::validate() const {
+  if (pens.empty() || pens.size() > static_cast<std::size_t>(kMaxPens)) {
+    throw OptionError("pens", "must be 1.." + std::to_string(kMaxPens) + " pens");
+  }
+  for (const Pen& p : pens) {
+    if (!(p.width_mm >= 0.0 && p.width_mm <= 100.0)) {
+      throw OptionError("pens", "pen '" + p.name + "': width must be 0..100 mm");
+    }
+  }
+  separation.validate();
+}
+
+namespace {
+
+constexpr double kMinInkShare = 1.0 / 2000.0;
+constexpr int kSeedStride = 7919;
+
+// The pen's coverage as the grey image render() reads (grey = 1 - darkness).
+Image coverage_image(const DensityMap& coverage) {
+  Image img;
+  img.width = coverage.width();
+  img.height = coverage.height();
+  img.grey.resize(coverage.values().size());
+  for (std::size_t i = 0; i < img.grey.size(); ++i) {
+    img.grey[i] = static_cast<float>(1.0 - coverage.values()[i]);
+  }
+  return img;
+}
+
+// Pen k's share of the job: its stages prefixed by its name, its fraction scaled.
+ProgressCallback pen_progress(const ProgressCallback& progress, const std::string& name,
+                              double done, double share) {
+  if (!progress) return {};
+  return [=](const Progress& p) {
+    const std::string stage = name + " " + std::string(p.stage);
+    Progress q = p;
+    q.stage = stage;
+    q.job = p.job < 0 ? -1.0 : done + share * p.job;
+    return progress(q);
+  };
+}
+
+}  // namespace
+
+ColourRenderResult render_colour(const Image& image, const ColourOptions& colour,
+                                 const RenderOptions& options) {
+  colour.validate();
+  options.validate();
+  ColourRenderResult result;
+  result.separation = separate(image, colour.pens, colour.separation);
+  double total = 0.0;
+  for (const DensityMap& m : result.separation.coverage) total += m.total();
+  if (!(total > 0.0)) throw Error("image", "has no ink (it is all white)");
+  double done = 0.0;
+  for (std::size_t k = 0; k < colour.pens.size(); ++k) {
+    PenRender pr;
+    pr.pen = colour.pens[k];
+    const DensityMap& coverage = result.separation.coverage[k];
+    pr.target_ink = coverage.total();
+    const double share = pr.target_ink / total;
+    RenderOptions o = options;
+    o.stipple.count = static_cast<int>(std::lround(options.stipple.count * share));
+    if (pr.pen.width_mm > 0.0) o.plot.pen_width_mm = pr.pen.width_mm;
+    const bool pen = o.plot.pen_width_mm > 0.0;
+    pr.drawn = share >= kMinInkShare && (pen || o.stipple.count >= kMinPenPoints);
+    if (pr.drawn) {
+      o.stipple.count = std::max(o.stipple.count, kMinPenPoints);
+      const auto seed_offset = static_cast<std::uint64_t>(k) * kSeedStride;
+      o.stipple.seed += seed_offset;
+      o.connect.tour.seed += seed_offset;
+      o.progress = pen_progress(options.progress, pr.pen.name, done, share);
+      pr.render = render(coverage_image(coverage), o);
+    }
+    done += share;
+    result.pens.push_back(std::move(pr));
+  }
+  return result;
+}
+
+}  // namespace scribble
