@@ -23,10 +23,6 @@ struct Lab {
   double l = 0.0, a = 0.0, b = 0.0;
 };
 
-// The sRGB transfer function (IEC 61966-2-1) and its inverse, on [0, 1].
-double srgb_to_linear(double encoded);
-double linear_to_srgb(double linear);
-
 // CIELAB (D65) of a colour given in linear-light sRGB channels (each >= 0).
 Lab lab_from_linear(const std::array<double, 3>& linear);
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "scribble/image.hpp"
@@ -53,7 +54,15 @@ class DensityMap {
   std::vector<double> sat_;  // (height + 1) * (width + 1)
 };
 
-// Darkness d = 1 - grey of every pixel (0 = white, no ink; 1 = black).
-DensityMap darkness(const Image& image);
+// How a pixel value becomes darkness (docs/colour.md, "Tone space"): kPixel takes the stored
+// (gamma-encoded) value as reflectance, d = 1 - v (the paper's rule, our default); kLinear
+// decodes it first, d = 1 - srgb_to_linear(v), so the drawing reflects the light the photo
+// shows (sRGB 128 -> 78 % ink instead of 50 %).
+enum class ToneSpace { kPixel, kLinear };
+// "pixel" or "linear" (any case); OptionError("tone_space", ...) with did-you-mean otherwise.
+ToneSpace parse_tone_space(std::string_view name);
+
+// Darkness of every pixel in `space` (0 = white, no ink; 1 = black).
+DensityMap darkness(const Image& image, ToneSpace space = ToneSpace::kPixel);
 
 }  // namespace scribble

@@ -25,6 +25,11 @@ struct Image {
   float at(int x, int y) const { return grey[static_cast<std::size_t>(y) * width + x]; }
 };
 
+// The sRGB transfer function (IEC 61966-2-1) and its inverse, on [0, 1]: encoded pixel values
+// to linear light (reflectance) and back.
+double srgb_to_linear(double encoded);
+double linear_to_srgb(double linear);
+
 struct LoadOptions {
   std::size_t max_pixels = kDefaultMaxPixels;  // refuse larger images with a clear error
   bool keep_colour = false;                    // also fill Image::rgb (3 floats more per pixel)

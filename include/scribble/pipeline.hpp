@@ -75,6 +75,9 @@ struct RenderOptions {
   // Placement on the page; plot.pen_width_mm > 0 gives a real pen, so the count is solved.
   PlotOptions plot;
   CalibrationOptions calibration;
+  // How pixel values become the darkness drawn (density.hpp); the default keeps the paper's
+  // rule (docs/colour.md, "Tone space", has the measurement).
+  ToneSpace tone_space = ToneSpace::kPixel;
   // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N"
   // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "preview" for the
   // full-size render that is only measured, "tour final" for the kept render's tour, and
@@ -90,7 +93,8 @@ struct RenderResult {
   Drawing drawing;
   StippleResult stipples;
   InkReport ink;
-  double image_ink = 0.0;  // sum d of the original image
+  double image_ink = 0.0;                    // sum d of the original image
+  ToneSpace tone_space = ToneSpace::kPixel;  // of d: measure against darkness(image, tone_space)
   bool preprocessed = false;
   int count = 0;    // points (or rectangles) used; solved with a pen
   PlotResult plot;  // `drawing` placed on the page and its strokes ordered, as it is written
@@ -119,11 +123,12 @@ struct ColourRenderResult {
 };
 
 // Separates `image` (its rgb; a grey image is neutral) into one coverage map per pen and
-// renders each with render(): options.stipple.count is shared among the pens by their ink (a
-// pen's width, Pen::width_mm, else options.plot.pen_width_mm, solves its count instead), equal
-// ink and the calibration passes hold per pen, and pen k uses seed + k * 7919 for stipples and
-// tour, so the layers' nets do not align. A pen with under 1/2000 of the ink, or fewer than
-// kMinPenPoints points, is not drawn. Throws as render() and ColourOptions::validate; Error
+// renders each with render() (coverage is linear already: options.tone_space is not used):
+// options.stipple.count is shared among the pens by their ink (a pen's width, Pen::width_mm, else
+// options.plot.pen_width_mm, solves its count instead), equal ink and the calibration passes hold
+// per pen, and pen k uses seed + k * 7919 for stipples and tour, so the layers' nets do not align.
+// A pen with under 1/2000 of the ink, or fewer than kMinPenPoints points, is not drawn. Throws as
+// render() and ColourOptions::validate; Error
 // ("image", ...) when no pen has ink. Progress: each pen's render reports as render() does,
 // its stage prefixed "<pen name> ", its job fraction scaled into the whole job's.
 ColourRenderResult render_colour(const Image& image, const ColourOptions& colour,

@@ -1,4 +1,4 @@
-// sRGB transfer (IEC 61966-2-1), linear sRGB -> XYZ -> CIELAB under D65, and the CIE76 and
+// Linear sRGB -> XYZ -> CIELAB under D65, and the CIE76 and
 // CIEDE2000 colour differences (Sharma, Wu, Dalal, "The CIEDE2000 color-difference formula:
 // implementation notes, supplementary test data, and mathematical observations", 2005).
 #include <cmath>
@@ -7,14 +7,6 @@
 #include "scribble/colour.hpp"
 
 namespace scribble {
-
-double srgb_to_linear(double v) {
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
-
-double linear_to_srgb(double v) {
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
 
 namespace {
 

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "scribble/error.hpp"
+#include "scribble/names.hpp"
 
 namespace scribble {
 
@@ -85,10 +87,28 @@ double DensityMap::rect_mass(double x0, double y0, double x1, double y1) const {
   return sat(x1, y1) - sat(x0, y1) - sat(x1, y0) + sat(x0, y0);
 }
 
-DensityMap darkness(const Image& image) {
+double srgb_to_linear(double v) {
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+double linear_to_srgb(double v) {
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+ToneSpace parse_tone_space(std::string_view name) {
+  static constexpr std::string_view kNames[] = {"pixel", "linear"};
+  if (same_name(name, kNames[0])) return ToneSpace::kPixel;
+  if (same_name(name, kNames[1])) return ToneSpace::kLinear;
+  const std::string hint = did_you_mean(name, kNames);
+  throw OptionError("tone_space", "expected pixel or linear, got '" + std::string(name) + "'" +
+                                      (hint.empty() ? "" : " (" + hint + ")"));
+}
+
+DensityMap darkness(const Image& image, ToneSpace space) {
   std::vector<double> d(image.grey.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
-    d[i] = std::clamp(1.0 - static_cast<double>(image.grey[i]), 0.0, 1.0);
+    const double v = std::clamp(static_cast<double>(image.grey[i]), 0.0, 1.0);
+    d[i] = 1.0 - (space == ToneSpace::kLinear ? srgb_to_linear(v) : v);
   }
   return DensityMap(image.width, image.height, std::move(d));
 }

@@ -514,12 +514,13 @@ RenderResult measured_render(Job& job, const RenderOptions& opts) {
 
 RenderResult render(const Image& image, const RenderOptions& options) {
   options.validate();
-  const DensityMap dark = darkness(image);
+  const DensityMap dark = darkness(image, options.tone_space);
   if (!(dark.total() > 0.0)) throw Error("image", "has no ink (it is all white)");
   RenderOptions opts = resolved(options, image);
   opts.ink.target_ink = dark.total();
   Job job{image, dark, detail::JobProgress(opts.progress)};
   RenderResult r = measured_render(job, opts);
+  r.tone_space = options.tone_space;
   r.plot = plot(r.drawing, opts.plot);
   return r;
 }

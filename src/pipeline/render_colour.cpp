@@ -71,6 +71,7 @@ ColourRenderResult render_colour(const Image& image, const ColourOptions& colour
     pr.target_ink = coverage.total();
     const double share = pr.target_ink / total;
     RenderOptions o = options;
+    o.tone_space = ToneSpace::kPixel;  // the coverage is the darkness to draw
     o.stipple.count = static_cast<int>(std::lround(options.stipple.count * share));
     if (pr.pen.width_mm > 0.0) o.plot.pen_width_mm = pr.pen.width_mm;
     const bool pen = o.plot.pen_width_mm > 0.0;

@@ -80,5 +80,29 @@ TEST(DensityTest, DarknessIsOneMinusGrey) {
   EXPECT_NEAR(d.total(), 0.75, 1e-6);
 }
 
+TEST(Darkness, ToneSpacesPixelAndLinear) {
+  Image img;
+  img.width = 3;
+  img.height = 1;
+  img.grey = {0.0f, 128.0f / 255.0f, 1.0f};
+  const DensityMap pixel = darkness(img);
+  const DensityMap linear = darkness(img, ToneSpace::kLinear);
+  EXPECT_NEAR(pixel.at(1, 0), 1.0 - 128.0 / 255.0, 1e-6);
+  EXPECT_NEAR(linear.at(1, 0), 1.0 - 0.2158, 1e-4);  // sRGB 128 reflects 21.6 % of the light
+  for (const DensityMap* d : {&pixel, &linear}) {
+    EXPECT_NEAR(d->at(0, 0), 1.0, 1e-12);
+    EXPECT_NEAR(d->at(2, 0), 0.0, 1e-12);
+  }
+  EXPECT_EQ(parse_tone_space("Linear"), ToneSpace::kLinear);
+  EXPECT_EQ(parse_tone_space("pixel"), ToneSpace::kPixel);
+  try {
+    parse_tone_space("lenear");
+    ADD_FAILURE() << "accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "tone_space");
+    EXPECT_NE(e.reason().find("did you mean 'linear'"), std::string::npos) << e.reason();
+  }
+}
+
 }  // namespace
 }  // namespace scribble
