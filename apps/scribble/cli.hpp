@@ -39,8 +39,8 @@ void add_preprocess_options(CLI::App& cmd, PreprocessOptions& tone, std::string&
 // "inf", "" or a number; throws Error("--contrast", ...) otherwise.
 double parse_contrast(const std::string& text);
 
-// Loads INPUT, or the built-in sample image when `path` is empty.
-Image load_input(const std::string& path, const GlobalOptions& global);
+// Loads INPUT, or the built-in sample image when `path` is empty (with its colour: Image::rgb).
+Image load_input(const std::string& path, const GlobalOptions& global, bool keep_colour = false);
 
 // "16G", "512M", "2048K" (also KiB, MiB, GiB) or plain bytes; throws Error(flag, ...) otherwise.
 double parse_bytes(const std::string& text, const std::string& flag);

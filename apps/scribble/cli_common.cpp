@@ -18,9 +18,10 @@
 
 namespace scribble::cli {
 
-Image load_input(const std::string& path, const GlobalOptions& global) {
+Image load_input(const std::string& path, const GlobalOptions& global, bool keep_colour) {
   LoadOptions options;
   options.max_pixels = global.max_pixels;
+  options.keep_colour = keep_colour;
   return path.empty() ? sample_image(options) : load_image(path, options);
 }
 

@@ -6,8 +6,10 @@
 namespace scribble::cli {
 
 std::span<const OptionFlag> option_flags() {
-  static constexpr std::array<OptionFlag, 43> kFlags{{
+  static constexpr std::array<OptionFlag, 45> kFlags{{
       {"style", "--style", "render"},
+      {"pens", "--pens", "render"},
+      {"tone_space", "--tone-space", "render"},
       {"method", "--method", "stipple"},
       {"count", "--points", "stipple"},
       {"max_iterations", "--iterations", "stipple"},

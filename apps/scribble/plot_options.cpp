@@ -226,9 +226,12 @@ std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string
     check_bytes(global, w * h * kBytesPerPixel, job);
   }
   write_drawing(r.drawing, path, format, wo);
+  return plot_summary(r, a, pen_width_mm(a));
+}
+
+std::string plot_summary(const PlotResult& r, const PlotArgs& a, double pen_mm) {
   const LengthUnit u = report_unit(a);
   // The pen when one is given (its dots may be wider), else the drawing's own width.
-  const double pen_mm = pen_width_mm(a);
   const double own =
       (r.drawing.lines.empty() ? r.drawing.dot_diameter : r.drawing.line_width) * r.mm_per_unit;
   const double pen = pen_mm > 0 ? pen_mm : own;

@@ -54,6 +54,10 @@ std::vector<std::string> plot_warnings(const PlotArgs& args, Format format, bool
 // The unit reports use: the page's, else --width's, else mm.
 LengthUnit report_unit(const PlotArgs& args);
 
+// The plot statistics line of one plotted drawing: pen lifts, lengths, vertices, the pen
+// (`pen_mm` when > 0, else the drawing's own width) and the time.
+std::string plot_summary(const PlotResult& plotted, const PlotArgs& args, double pen_mm);
+
 // Writes the plot stage's drawing and returns a one-line report of pen lifts, drawn and travel
 // length and plot time (the G-code's feeds when writing G-code).
 std::string write_plot(const PlotResult& plotted, const PlotArgs& args, const std::string& path,

@@ -36,7 +36,26 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_flag("--evaluate", a.evaluate,
                "Also measure the tone against the input (gamma, MAE, SSIM at 1x and 2x the "
                "point spacing; see 'scribble evaluate')");
+  cmd.add_option("--pens", a.pens,
+                 "Colour: one layer per pen, separated in linear light: cmyk, cmy, or a list "
+                 "of colours (#rrggbb, #rgb, names such as cyan, magenta, yellow, black, red, "
+                 "blue); -n counts all pens' points (docs/colour.md)");
+  cmd.add_option("--pen-file", a.pen_file,
+                 "Colour: pens from a file, one 'name colour [width_mm]' per line (a width "
+                 "solves that pen's count)");
+  cmd.add_option("--tone-space", a.tone_space,
+                 "How pixel values become darkness: pixel (default, the paper's d = 1 - v) or "
+                 "linear (d = 1 - linear light, what the eye sees; docs/colour.md)");
   add_plot_options(cmd, a.plot);
+}
+
+std::vector<Pen> render_pens(const RenderArgs& a) {
+  if (!a.pens.empty() && !a.pen_file.empty()) {
+    throw Error("--pens", "cannot be combined with --pen-file");
+  }
+  if (!a.pen_file.empty()) return read_pen_file(a.pen_file);
+  if (!a.pens.empty()) return parse_pens(a.pens);
+  return {};
 }
 
 RenderOptions render_options(const RenderArgs& a, Format format) {
@@ -52,9 +71,11 @@ RenderOptions render_options(const RenderArgs& a, Format format) {
   ro.connect.tour.seed = ro.stipple.seed;
   ro.connect.tour.threads = ro.stipple.threads;
   ro.ink.compensate = !a.no_compensate;
+  if (!a.tone_space.empty()) ro.tone_space = parse_tone_space(a.tone_space);
   ro.plot = plot_options(a.plot, format);
   ro.validate();
   validated_write_options(a.plot);
+  render_pens(a);  // checked with the other flags, before any work
   return ro;
 }
 
@@ -63,7 +84,7 @@ ToneReport evaluate_render(const RenderResult& r, const Image& image,
   EvalOptions eo;
   eo.point_count = r.count;
   eo.progress = progress;
-  return evaluate(r.drawing, darkness(image), eo);
+  return evaluate(r.drawing, darkness(image, r.tone_space), eo);
 }
 
 }  // namespace scribble::cli

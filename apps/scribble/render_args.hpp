@@ -17,6 +17,8 @@ namespace scribble::cli {
 // The flags as typed.
 struct RenderArgs {
   std::string style = "tsp", method = "cccvt", contrast;
+  std::string tone_space;      // --tone-space (empty: the default)
+  std::string pens, pen_file;  // colour: --pens or --pen-file (empty: one black pen)
   RenderOptions render;
   bool preprocess = false, no_preprocess = false, no_compensate = false, evaluate = false;
   PlotArgs plot;
@@ -29,6 +31,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& args);
 // The library's options for writing `format`, every value checked (the write options too):
 // throws Error or OptionError naming the field. The progress callback is left unset.
 RenderOptions render_options(const RenderArgs& args, Format format);
+
+// The pens of --pens / --pen-file (checked: OptionError("pens") or Error(path, ...)); empty
+// when neither is given (the grey pipeline, one black pen).
+std::vector<Pen> render_pens(const RenderArgs& args);
 
 // The tone of a render measured against its photo, as --evaluate reports it (sigmas at 1x and
 // 2x the point spacing of the render's count).

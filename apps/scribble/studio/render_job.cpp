@@ -42,7 +42,7 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 void write_blur_comparison(const RenderResult& r, const Image& image, double sigma,
                            const std::string& path) {
   const int w = image.width, h = image.height, gap = std::max(2, w / 64);
-  const DensityMap target = darkness(image);
+  const DensityMap target = darkness(image, r.tone_space);
   const Coverage cov = rasterize_on_grid(r.drawing, w, h);
   const std::vector<double> a = gaussian_blur(target.values(), w, h, sigma);
   const std::vector<double> b =

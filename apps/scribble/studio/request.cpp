@@ -88,6 +88,9 @@ RenderRequest parse_request(const std::string& text) {
   } catch (const CLI::ParseError& e) {
     throw Error("options", e.what());
   }
+  if (!r.args->pens.empty() || !r.args->pen_file.empty()) {
+    throw Error("pens", "colour renders are not in the studio yet (use scribble render --pens)");
+  }
   try {
     r.options = cli::render_options(*r.args, Format::kSvg);
   } catch (const OptionError& e) {
