@@ -156,36 +156,26 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
                                                 : format_for_path(args->output);  // fail early
     RenderOptions ro = render_options(args->drawing, format);
     ro.progress = progress_bar(global);
+    const bool dots = style_info(ro.connect.style).family == StyleFamily::kDots;
+    for (const std::string& w : plot_warnings(plot, format, dots)) summary(global, w);
+    if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
+      summary(global, "warning: --points is not used: --pen-width solves the point count");
+    }
     const std::vector<Pen> pens = render_pens(args->drawing);
     if (!pens.empty()) {
       if (cmd->count("--tone-space") > 0) {
         summary(global, "warning: --tone-space is not used: colour is separated in linear light");
       }
-      if (cmd->count("--points") > 0 && ro.plot.pen_width_mm > 0) {
-        summary(global, "warning: --points is not used: --pen-width solves the point counts");
-      }
       return render_in_colour(global, pens, ro, args->drawing, args->input, args->output, format);
-    }
-    const bool dots = style_info(ro.connect.style).family == StyleFamily::kDots;
-    for (const std::string& w : plot_warnings(plot, format, dots)) summary(global, w);
-    if (ro.plot.pen_width_mm > 0 && cmd->count("--points") > 0) {
-      summary(global, "warning: --points is not used: --pen-width solves the point count");
     }
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, ro.stipple.count);
     const RenderResult r = render(image, ro);
     const std::string plot_line = write_plot(r.plot, plot, args->output, format, global);
     char line[512];
-    const double mm = plot_mm_per_unit(image.width, image.height, ro.plot);
-    std::snprintf(line, sizeof line,
-                  "%s: %d points, %s, %s %s (%.3f px, nominal %.3f px), length %.0f px, "
-                  "%zu segments, ink ratio %.3f (nominal %.3f), %.1f s -> %s",
-                  std::string(style_name(ro.connect.style)).c_str(), r.count,
-                  r.preprocessed ? "pre-processed" : "not pre-processed",
-                  dots ? "dot diameter" : "line width",
-                  format_length(r.ink.width * mm, report_unit(plot)).c_str(), r.ink.width,
-                  r.ink.nominal_width, r.ink.length, r.ink.segments, r.ink.measured_ratio,
-                  r.ink.nominal_ratio, seconds_since(start), args->output.c_str());
+    std::snprintf(line, sizeof line, "%s, %.1f s -> %s",
+                  render_line("", r, ro, image, plot).c_str(), seconds_since(start),
+                  args->output.c_str());
     summary(global, line);
     summary(global, plot_line);
     warn_if_degenerate(global, r, ro.ink.fixed_width > 0);

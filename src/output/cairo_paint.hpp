@@ -5,6 +5,9 @@
 
 #include <cairo.h>
 
+#include <functional>
+#include <string>
+
 #include "scribble/drawing.hpp"
 
 namespace scribble::detail {
@@ -13,5 +16,10 @@ namespace scribble::detail {
 // fills all dots, in the current source colour and transformation. Lines of width <= 0 and
 // dots of diameter <= 0 are skipped.
 void paint_drawing(cairo_t* c, const Drawing& drawing);
+
+// A one-page PDF of width_pt x height_pt points, `paint` drawing on it in units of `scale`
+// points, without a creation date (same input, same bytes). Throws Error("pdf", ...).
+std::string pdf_document(double width_pt, double height_pt, double scale,
+                         const std::function<void(cairo_t*)>& paint);
 
 }  // namespace scribble::detail

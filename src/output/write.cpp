@@ -244,11 +244,20 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 
 std::string pdf(const Drawing& d, const WriteOptions& o) {
   const double scale = width_mm_of(d, o) * kPointsPerMm / d.width;
+  return detail::pdf_document(d.width * scale, d.height * scale, scale, [&](cairo_t* c) {
+    cairo_set_source_rgb(c, 0, 0, 0);
+    detail::paint_drawing(c, d);
+  });
+}
+
+}  // namespace
+
+std::string detail::pdf_document(double width_pt, double height_pt, double scale,
+                                 const std::function<void(cairo_t*)>& paint) {
   std::string bytes;
   {
     std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-        cairo_pdf_surface_create_for_stream(append_to_string, &bytes, d.width * scale,
-                                            d.height * scale),
+        cairo_pdf_surface_create_for_stream(append_to_string, &bytes, width_pt, height_pt),
         cairo_surface_destroy);
     // Same input, same bytes: no creation date (Cairo drops a date it cannot parse).
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
@@ -256,8 +265,7 @@ std::string pdf(const Drawing& d, const WriteOptions& o) {
                                                           cairo_destroy);
     cairo_t* c = cr.get();
     cairo_scale(c, scale, scale);
-    cairo_set_source_rgb(c, 0, 0, 0);
-    detail::paint_drawing(c, d);
+    paint(c);
     cairo_show_page(c);
     cr.reset();
     cairo_surface_finish(surface.get());
@@ -267,6 +275,8 @@ std::string pdf(const Drawing& d, const WriteOptions& o) {
   }
   return bytes;
 }
+
+namespace {
 
 void png(const Drawing& d, const std::string& path, const WriteOptions& o) {
   RasterOptions ro;

@@ -1,13 +1,11 @@
 // Several pens in one file: SVG layers with the pens' colours, HPGL/G-code with a pen change per
 // layer, and PDF/PNG previews composited the way inks overprint on paper (multiply model).
-#include <cairo-pdf.h>
 #include <cairo.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 
 #include "core/output_file.hpp"
 #include "output/cairo_paint.hpp"
@@ -63,27 +61,12 @@ std::vector<Drawing> pen_layers(const std::vector<InkLayer>& layers, const Write
   return out;
 }
 
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 // Each pen painted opaque in a group (its own overlaps count once), the group multiplied onto
 // the page: PDF's Multiply blend mode is the multiply model in the viewer's colour space.
 std::string pdf(const std::vector<InkLayer>& layers, const WriteOptions& o) {
   const Drawing& frame = layers.front().drawing;
   const double scale = detail::width_mm(frame, o) * kPointsPerMm / frame.width;
-  std::string bytes;
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_pdf_surface_create_for_stream(append_to_string, &bytes, frame.width * scale,
-                                          frame.height * scale),
-      cairo_surface_destroy);
-  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
-  {
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
-                                                          cairo_destroy);
-    cairo_t* c = cr.get();
-    cairo_scale(c, scale, scale);
+  return detail::pdf_document(frame.width * scale, frame.height * scale, scale, [&](cairo_t* c) {
     for (const InkLayer& l : layers) {
       cairo_push_group(c);
       cairo_set_source_rgb(c, l.pen.colour.r, l.pen.colour.g, l.pen.colour.b);
@@ -93,13 +76,7 @@ std::string pdf(const std::vector<InkLayer>& layers, const WriteOptions& o) {
       cairo_paint(c);
       cairo_set_operator(c, CAIRO_OPERATOR_OVER);
     }
-    cairo_show_page(c);
-  }
-  cairo_surface_finish(surface.get());
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    throw Error("pdf", cairo_status_to_string(cairo_surface_status(surface.get())));
-  }
-  return bytes;
+  });
 }
 
 std::string encode(const std::vector<InkLayer>& layers, Format format, const WriteOptions& o) {

@@ -1,5 +1,5 @@
-// render_colour(): the count shared by ink, equal ink per pen, determinism, and a colour image
-// drawn closer to its colours than one black pen draws it.
+// render_colour(): the count shared by ink, equal ink per pen, each pen's count solved for its
+// width, determinism, and a colour image drawn closer to its colours than one black pen.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,7 +60,21 @@ TEST(RenderColour, CountIsSharedByInkAndEveryPenCarriesItsInk) {
   EXPECT_NEAR(drawn_points, 800, 4);
 }
 
-TEST(RenderColour, SameSeedSameLayersAndPensDiffer) {
+TEST(RenderColour, APenWidthSolvesEachPensCountForItsOwnInk) {
+  ColourOptions colour;
+  colour.pens = parse_pens("cyan,magenta");
+  colour.pens[1].width_mm = 3.0;  // the pen file's width wins over the render's
+  RenderOptions o = small(Style::kTsp, 300);
+  o.plot.width_mm = 96.0;  // 1 mm per pixel
+  o.plot.pen_width_mm = 1.5;
+  const ColourRenderResult r = render_colour(colour_field(), colour, o);
+  ASSERT_TRUE(r.pens[0].drawn && r.pens[1].drawn);
+  EXPECT_NEAR(r.pens[0].render.ink.width, 1.5, 1e-9);
+  EXPECT_NEAR(r.pens[1].render.ink.width, 3.0, 1e-9);
+  for (const PenRender& p : r.pens) EXPECT_NEAR(p.render.ink.measured_ratio, 1.0, 0.05);
+}
+
+TEST(RenderColour, SameSeedSameLayers) {
   ColourOptions colour;
   colour.pens = parse_pens("cmy");
   const RenderOptions o = small(Style::kStipples, 300);
