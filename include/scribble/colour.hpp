@@ -18,6 +18,9 @@ struct Rgb {
   double r = 0.0, g = 0.0, b = 0.0;
 };
 
+// "#rrggbb" of `colour` (channels clamped to [0, 1] and rounded): pen names, SVG colours.
+std::string hex_colour(const Rgb& colour);
+
 // CIELAB under D65 (L* 0..100).
 struct Lab {
   double l = 0.0, a = 0.0, b = 0.0;

@@ -67,13 +67,6 @@ bool parse_hex(const std::string& s, Rgb& out) {
   return true;
 }
 
-std::string hex_of(const Rgb& c) {
-  char s[8];
-  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
-  std::snprintf(s, sizeof s, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
-  return s;
-}
-
 // One colour: a name or a hex code. Names the pen after the colour's name (or its code).
 Pen parse_colour(const std::string& text) {
   const std::string s = lower(text);
@@ -92,7 +85,7 @@ Pen parse_colour(const std::string& text) {
     throw OptionError("pens", "'" + text + "' is not a colour (#rrggbb, #rgb or one of " + names +
                                   "; sets: cmyk, cmy)");
   }
-  pen.name = hex_of(pen.colour);
+  pen.name = hex_colour(pen.colour);
   return pen;
 }
 
@@ -108,8 +101,8 @@ void check_pens(const std::vector<Pen>& pens) {
       throw OptionError("pens", "pen '" + pens[i].name + "' is white: it lays down no ink");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (hex_of(pens[j].colour) == hex_of(c)) {
-        throw OptionError("pens", "the colour " + hex_of(c) + " is given twice");
+      if (hex_colour(pens[j].colour) == hex_colour(c)) {
+        throw OptionError("pens", "the colour " + hex_colour(c) + " is given twice");
       }
     }
     if (!(pens[i].width_mm >= 0.0 && pens[i].width_mm <= 100.0)) {
@@ -119,6 +112,13 @@ void check_pens(const std::vector<Pen>& pens) {
 }
 
 }  // namespace
+
+std::string hex_colour(const Rgb& c) {
+  char s[8];
+  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  std::snprintf(s, sizeof s, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return s;
+}
 
 std::vector<std::string_view> colour_names() {
   std::vector<std::string_view> names;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 #include "core/output_file.hpp"
 #include "output/cairo_paint.hpp"
@@ -17,13 +16,6 @@ namespace scribble {
 namespace {
 
 constexpr double kPointsPerMm = 72.0 / 25.4;
-
-std::string css_colour(const Rgb& c) {
-  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
-  char s[8];
-  std::snprintf(s, sizeof s, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
-  return s;
-}
 
 // Checked before any bytes are made: the layers share one valid frame.
 const Drawing& check_layers(const std::vector<InkLayer>& layers, Format format,
@@ -86,7 +78,7 @@ std::string encode(const std::vector<InkLayer>& layers, Format format, const Wri
       std::vector<detail::SvgPen> pens;
       for (const InkLayer& l : layers) {
         pens.push_back(
-            {&l.drawing, l.pen.name, l.pen.name + " dots", css_colour(l.pen.colour), true});
+            {&l.drawing, l.pen.name, l.pen.name + " dots", hex_colour(l.pen.colour), true});
       }
       return detail::svg_document(frame, pens, o);
     }

@@ -69,6 +69,8 @@ TEST(Pens, SetsListsAndNames) {
   EXPECT_NEAR(list[2].colour.r, 1.0, 1e-12);
   EXPECT_NEAR(list[2].colour.g, 0.0, 1e-12);
   EXPECT_EQ(parse_pens("cmy").size(), 3u);
+  EXPECT_EQ(hex_colour({1.0, 0.5, 0.0}), "#ff8000");
+  EXPECT_EQ(hex_colour({2.0, -1.0, 0.2}), "#ff0033");
 }
 
 TEST(Pens, RefusesWhatIsNotAPenSet) {
