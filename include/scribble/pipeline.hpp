@@ -127,10 +127,12 @@ struct ColourRenderResult {
 // options.stipple.count is shared among the pens by their ink (a pen's width, Pen::width_mm, else
 // options.plot.pen_width_mm, solves its count instead), equal ink and the calibration passes hold
 // per pen, and pen k uses seed + k * 7919 for stipples and tour, so the layers' nets do not align.
-// A pen with under 1/2000 of the ink, or fewer than kMinPenPoints points, is not drawn. Throws as
-// render() and ColourOptions::validate; Error
-// ("image", ...) when no pen has ink. Progress: each pen's render reports as render() does,
-// its stage prefixed "<pen name> ", its job fraction scaled into the whole job's.
+// Nets (point-graph styles but tsp) with a free line width then drop the segments over their
+// pen's near-zero coverage and solve equal ink again (docs/colour.md). A pen with under 1/2000 of
+// the ink, or fewer than kMinPenPoints points, is not drawn. Throws as render() and
+// ColourOptions::validate; Error("image", ...) when no pen has ink. Progress: each pen's render
+// reports as render() does, its stage prefixed "<pen name> ", its job fraction scaled into the
+// whole job's.
 ColourRenderResult render_colour(const Image& image, const ColourOptions& colour,
                                  const RenderOptions& options);
 constexpr int kMinPenPoints = 16;

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "scribble/error.hpp"
+#include "scribble/evaluate.hpp"
 #include "scribble/pipeline.hpp"
+#include "scribble/style.hpp"
 
 namespace scribble {
 
@@ -25,6 +27,9 @@ void ColourOptions::validate() const {
 namespace {
 
 constexpr double kMinInkShare = 1.0 / 2000.0;
+// A net's segment is dropped where its pen's coverage, blurred at the pen's point spacing, is
+// below this at the segment's midpoint.
+constexpr double kSupport = 0.03;
 constexpr int kSeedStride = 7919;
 
 // The pen's coverage as the grey image render() reads (grey = 1 - darkness).
@@ -37,6 +42,51 @@ Image coverage_image(const DensityMap& coverage) {
     img.grey[i] = static_cast<float>(1.0 - coverage.values()[i]);
   }
   return img;
+}
+
+// A net (not one stroke) covers its whole frame: over regions where a pen has (almost) no ink,
+// CCCVT makes its cells huge, and their long edges cross what the pen should leave white (on
+// retina with voronoi, black's few cells spanned the red disc). Those segments are dropped and
+// equal ink is solved again. Only with a free line width: a pen's width is fixed.
+bool clips(const RenderOptions& o) {
+  const StyleInfo& s = style_info(o.connect.style);
+  return s.family == StyleFamily::kPointGraph && !s.one_stroke && !(o.plot.pen_width_mm > 0.0) &&
+         !(o.ink.fixed_width > 0.0);
+}
+
+void clip_to_support(RenderResult& r, const DensityMap& coverage, const RenderOptions& o) {
+  const int w = coverage.width(), h = coverage.height();
+  const double spacing = std::sqrt(static_cast<double>(w) * h / std::max(1, r.count));
+  const std::vector<double> support = gaussian_blur(coverage.values(), w, h, spacing);
+  auto inked = [&](const Point& a, const Point& b) {
+    const int x = std::clamp(static_cast<int>((a.x + b.x) / 2.0), 0, w - 1);
+    const int y = std::clamp(static_cast<int>((a.y + b.y) / 2.0), 0, h - 1);
+    return support[static_cast<std::size_t>(y) * w + x] >= kSupport;
+  };
+  Drawing out = r.drawing;
+  out.lines.clear();
+  for (const Polyline& line : r.drawing.lines) {
+    const std::size_t n = line.points.size();
+    const std::size_t segments = line.closed ? n : n - 1;
+    Polyline run;
+    for (std::size_t i = 0; i < segments; ++i) {
+      const Point& a = line.points[i];
+      const Point& b = line.points[(i + 1) % n];
+      if (inked(a, b)) {
+        if (run.points.empty()) run.points.push_back(a);
+        run.points.push_back(b);
+        continue;
+      }
+      if (run.points.size() >= 2) out.lines.push_back(std::move(run));
+      run = Polyline{};
+    }
+    if (run.points.size() >= 2) out.lines.push_back(std::move(run));
+  }
+  InkOptions ink = o.ink;
+  ink.target_ink = coverage.total();
+  r.ink = apply_equal_ink(out, ink);
+  r.drawing = std::move(out);
+  r.plot = plot(r.drawing, o.plot);
 }
 
 // Pen k's share of the job: its stages prefixed by its name, its fraction scaled.
@@ -83,6 +133,7 @@ ColourRenderResult render_colour(const Image& image, const ColourOptions& colour
       o.connect.tour.seed += seed_offset;
       o.progress = pen_progress(options.progress, pr.pen.name, done, share);
       pr.render = render(coverage_image(coverage), o);
+      if (clips(o)) clip_to_support(pr.render, coverage, o);
     }
     done += share;
     result.pens.push_back(std::move(pr));

@@ -74,6 +74,33 @@ TEST(RenderColour, APenWidthSolvesEachPensCountForItsOwnInk) {
   for (const PenRender& p : r.pens) EXPECT_NEAR(p.render.ink.measured_ratio, 1.0, 0.05);
 }
 
+TEST(RenderColour, NetsStayOffWhereTheirPenHasNoInk) {
+  // Red left, blue right: yellow draws only the red, so its net must not cross the blue half.
+  Image img = colour_field(96, 64);
+  for (std::size_t i = 0; i < img.grey.size(); ++i) {
+    const bool left = static_cast<int>(i % 96) < 48;
+    img.rgb[3 * i] = left ? 0.85f : 0.15f;
+    img.rgb[3 * i + 1] = 0.15f;
+    img.rgb[3 * i + 2] = left ? 0.15f : 0.85f;
+  }
+  ColourOptions colour;
+  colour.pens = parse_pens("cyan,magenta,yellow");
+  const ColourRenderResult r = render_colour(img, colour, small(Style::kVoronoi, 900));
+  const PenRender& yellow = r.pens[2];
+  ASSERT_TRUE(yellow.drawn);
+  double inside = 0.0, beyond = 0.0;
+  for (const Polyline& l : yellow.render.drawing.lines) {
+    for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+      const Point& a = l.points[i];
+      const Point& b = l.points[i + 1];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      ((a.x + b.x) / 2.0 > 60.0 ? beyond : inside) += len;
+    }
+  }
+  EXPECT_LT(beyond, 0.02 * inside);
+  EXPECT_NEAR(yellow.render.ink.measured_ratio, 1.0, 0.02);
+}
+
 TEST(RenderColour, SameSeedSameLayers) {
   ColourOptions colour;
   colour.pens = parse_pens("cmy");
