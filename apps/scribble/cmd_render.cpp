@@ -96,6 +96,8 @@ void render_in_colour(const GlobalOptions& global, const std::vector<Pen>& pens,
   }
   const WriteOptions wo =
       plot_write_options(*placed, validated_write_options(args.plot), args.plot.dpi);
+  // One layer's coverage and the composite (floats), the RGB image and its encoding.
+  if (format == Format::kPng) check_png_preview(global, placed->drawing, wo, 22.0);
   write_layers(plotted, output, format, wo);
   char line[256];
   std::snprintf(line, sizeof line, "%zu pens, %d points, %.1f s -> %s", plotted.size(), total,

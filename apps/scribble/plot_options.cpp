@@ -213,18 +213,20 @@ LengthUnit report_unit(const PlotArgs& a) {
   return LengthUnit::kMm;
 }
 
+void check_png_preview(const GlobalOptions& global, const Drawing& drawing, const WriteOptions& wo,
+                       double bytes_per_pixel) {
+  const double w = std::ceil(drawing.width * wo.png_scale);
+  const double h = std::ceil(drawing.height * wo.png_scale);
+  char job[96];
+  std::snprintf(job, sizeof job, "a %.0fx%.0f-pixel preview (--dpi)", w, h);
+  check_bytes(global, w * h * bytes_per_pixel, job);
+}
+
 std::string write_plot(const PlotResult& r, const PlotArgs& a, const std::string& path,
                        Format format, const GlobalOptions& global) {
   const WriteOptions wo = plot_write_options(r, validated_write_options(a), a.dpi);
-  if (format == Format::kPng) {
-    // The coverage (a float per pixel), the grey image and its encoding.
-    constexpr double kBytesPerPixel = 6.0;
-    const double w = std::ceil(r.drawing.width * wo.png_scale);
-    const double h = std::ceil(r.drawing.height * wo.png_scale);
-    char job[96];
-    std::snprintf(job, sizeof job, "a %.0fx%.0f-pixel preview (--dpi)", w, h);
-    check_bytes(global, w * h * kBytesPerPixel, job);
-  }
+  // The coverage (a float per pixel), the grey image and its encoding.
+  if (format == Format::kPng) check_png_preview(global, r.drawing, wo, 6.0);
   write_drawing(r.drawing, path, format, wo);
   return plot_summary(r, a, pen_width_mm(a));
 }

@@ -58,6 +58,11 @@ LengthUnit report_unit(const PlotArgs& args);
 // (`pen_mm` when > 0, else the drawing's own width) and the time.
 std::string plot_summary(const PlotResult& plotted, const PlotArgs& args, double pen_mm);
 
+// Refuses (under --max-memory) a PNG preview of `drawing` at the options' scale whose buffers
+// take `bytes_per_pixel` each.
+void check_png_preview(const GlobalOptions& global, const Drawing& drawing, const WriteOptions& wo,
+                       double bytes_per_pixel);
+
 // Writes the plot stage's drawing and returns a one-line report of pen lifts, drawn and travel
 // length and plot time (the G-code's feeds when writing G-code).
 std::string write_plot(const PlotResult& plotted, const PlotArgs& args, const std::string& path,

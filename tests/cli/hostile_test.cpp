@@ -116,6 +116,10 @@ const Case kCases[] = {
     {"too many passes", "render --calibrate 11 -o {d}/out.svg -n 50", "--calibrate"},
     {"pen and line width", "render --pen-width 0.3 --line-width 2 -o {d}/out.svg", "--line-width"},
     {"memory budget", "--max-memory 100M render -n 100000 -o {d}/out.svg", "--max-memory"},
+    {"colour preview over the memory budget",
+     "-q --max-memory 200M render --pens cmyk -n 400 --calibrate 0 --page a4 --dpi 1200 -o "
+     "{d}/out.png",
+     "--max-memory"},
     {"bad memory size", "--max-memory lots render -n 10 -o {d}/out.svg", "--max-memory"},
     {"stipple zero points", "stipple -n 0 -o {d}/out.txt", "--points"},
     {"stipple all white", "stipple {d}/white.pgm -n 5 -o {d}/out.txt", "ink"},
