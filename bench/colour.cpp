@@ -3,8 +3,9 @@
 // percentile CIE76 / CIEDE2000 of the blurred composite against the blurred photo at sigma =
 // 1x and 2x the point spacing, L* error, each pen's ink ratio). Prints a table and writes a
 // contact sheet per photo (photo, black pen, cmyk composite, each pen's layer). A second table
-// measures the grey pipeline's tone space: the black pen with --tone-space pixel (today's
-// default) and linear, its L* error and Delta E against the photo (camera too).
+// measures the grey pipeline's tone space: the black pen with --tone-space pixel (the paper's
+// rule, the default until 2026-12-18 and the colour table's baseline) and linear (the default
+// now), its L* error and Delta E against the photo (camera too).
 //   bench_colour [--quick] [-n N] [--calibrate K] [--pens SET] [--out DIR]
 //     --quick  astronaut only, tsp only; -n defaults to 6000 (all pens together)
 #include <chrono>
@@ -124,7 +125,9 @@ int main(int argc, char** argv) {
       ro.stipple.count = n;
       ro.connect.style = style;
       ro.calibration.passes = calibrate;
-      const RenderResult black = render(photo, ro);
+      RenderOptions pixel_ro = ro;  // the black pen as the issue measured it
+      pixel_ro.tone_space = ToneSpace::kPixel;
+      const RenderResult black = render(photo, pixel_ro);
       const double t0 = now();
       const ColourRenderResult cr = render_colour(photo, colour, ro);
       const double seconds = now() - t0;  // the colour render's

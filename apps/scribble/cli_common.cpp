@@ -130,6 +130,14 @@ void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help
       help);
 }
 
+void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more) {
+  cmd.add_option("--tone-space", tone_space,
+                 "How pixel values become darkness: linear (default: d = 1 - the light the "
+                 "photo shows, measured 5-10x closer in lightness) or pixel (the paper's d = 1 - "
+                 "v)" +
+                     more + "; docs/colour.md");
+}
+
 void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads,
                  "Threads for stippling and tours (default 0: one per core; the output does not "

@@ -6,8 +6,11 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "scribble/colour.hpp"
 #include "scribble/density.hpp"
+#include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
+#include "scribble/evaluate_colour.hpp"
 #include "scribble/svg_read.hpp"
 
 namespace scribble::cli {
@@ -38,9 +41,11 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-void print_json(const ToneReport& r, const std::string& input, const std::string& rendering) {
+void print_json(const ToneReport& r, const std::string& input, const std::string& rendering,
+                ToneSpace space) {
   std::string s =
       "{\"input\": " + json_string(input) + ", \"rendering\": " + json_string(rendering);
+  s += ", \"tone_space\": " + json_string(std::string(tone_space_name(space)));
   s += ", \"width\": " + std::to_string(r.width) + ", \"height\": " + std::to_string(r.height);
   s += ", \"target_ink\": " + json_number(r.target_ink);
   s += ", \"rendered_ink\": " + json_number(r.rendered_ink);
@@ -84,9 +89,10 @@ void print_json(const ToneReport& r, const std::string& input, const std::string
 }
 
 void print_table(const ToneReport& r, const std::string& input, const std::string& rendering,
-                 bool estimated_n) {
+                 bool estimated_n, const std::string& tone_space) {
   std::cout << "target    " << input << " (" << r.width << "x" << r.height << ")\n"
             << "rendering " << rendering << "\n"
+            << "darkness  " << tone_space << "\n"
             << "ink       target " << fmt("%.1f", r.target_ink) << "  rendered "
             << fmt("%.1f", r.rendered_ink) << "  ratio " << fmt("%.4f", r.ink_ratio) << "\n";
   if (r.point_count > 0) {
@@ -127,6 +133,105 @@ void print_table(const ToneReport& r, const std::string& input, const std::strin
   }
 }
 
+// The pens of a file's inks (their paint as the pen's name and colour); Error(rendering, ...)
+// for a paint that is not a colour parse_pens knows.
+std::vector<InkLayer> ink_layers(const SvgFile& file, const std::string& rendering) {
+  std::vector<InkLayer> layers;
+  for (const SvgInk& ink : file.inks) {
+    Pen pen;
+    try {
+      pen = parse_pens(ink.paint).front();
+    } catch (const Error&) {
+      throw Error(rendering, "colour '" + ink.paint + "' is not #rrggbb, #rgb or a colour name");
+    }
+    pen.name = ink.paint;
+    layers.push_back({source_drawing(file, ink.drawing), pen});
+  }
+  return layers;
+}
+
+bool all_black(const std::vector<InkLayer>& layers) {
+  for (const InkLayer& l : layers) {
+    if (l.pen.colour.r > 0.0 || l.pen.colour.g > 0.0 || l.pen.colour.b > 0.0) return false;
+  }
+  return true;
+}
+
+void print_colour(const ColourReport& r, const std::vector<InkLayer>& layers,
+                  const std::vector<double>& targets, const std::string& input,
+                  const std::string& rendering, int points, bool json) {
+  char line[256];
+  if (json) {
+    std::string s =
+        "{\"input\": " + json_string(input) + ", \"rendering\": " + json_string(rendering);
+    s += ", \"width\": " + std::to_string(r.width) + ", \"height\": " + std::to_string(r.height);
+    s += ", \"point_count\": " + std::to_string(points) +
+         ", \"spacing\": " + json_number(r.spacing) + ",\n \"pens\": [";
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+      s += std::string(k ? ", " : "") + "{\"colour\": " + json_string(layers[k].pen.name) +
+           ", \"ink\": " + json_number(r.ink[k]) + ", \"target_ink\": " + json_number(targets[k]) +
+           ", \"ink_ratio\": " + json_number(r.ink_ratio[k]) + "}";
+    }
+    s += "],\n \"sigmas\": [";
+    for (std::size_t i = 0; i < r.per_sigma.size(); ++i) {
+      const ColourSigmaReport& q = r.per_sigma[i];
+      s += std::string(i ? ",\n  " : "\n  ") + "{\"sigma\": " + json_number(q.sigma) +
+           ", \"de76_mean\": " + json_number(q.mean_de76) +
+           ", \"de76_p95\": " + json_number(q.p95_de76) +
+           ", \"de2000_mean\": " + json_number(q.mean_de2000) +
+           ", \"de2000_p95\": " + json_number(q.p95_de2000) +
+           ", \"lightness_mae\": " + json_number(q.lightness_mae) + "}";
+    }
+    std::cout << s << "\n ]}\n";
+    return;
+  }
+  std::cout << "target    " << input << " (" << r.width << "x" << r.height << ")\n"
+            << "rendering " << rendering << " (" << layers.size() << " pens, in colour)\n";
+  if (r.spacing > 0) {
+    std::cout << "spacing   h = " << fmt("%.3f", r.spacing) << " px for n = " << points << "\n";
+  }
+  std::cout << "\n   sigma  dE76 mean   p95  dE2000 mean   p95  L* MAE\n";
+  for (const ColourSigmaReport& q : r.per_sigma) {
+    std::snprintf(line, sizeof line, "%8.3f %10.2f %5.2f %12.2f %5.2f %7.2f\n", q.sigma,
+                  q.mean_de76, q.p95_de76, q.mean_de2000, q.p95_de2000, q.lightness_mae);
+    std::cout << line;
+  }
+  std::cout
+      << "\npen            ink   target  ratio (target: the photo separated into these pens)\n";
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    std::snprintf(line, sizeof line, "%-9s %9.1f %9.1f %6.3f\n", layers[k].pen.name.c_str(),
+                  r.ink[k], targets[k], r.ink_ratio[k]);
+    std::cout << line;
+  }
+}
+
+// A colour file measured against the photo's colour: Delta E of the blurred composite, and
+// each pen's ink against what the separation of the photo into the same pens asks of it.
+void evaluate_in_colour(const std::vector<InkLayer>& layers, const Image& image,
+                        const std::string& input, const std::string& rendering,
+                        const EvalOptions& eval, bool json) {
+  std::vector<Pen> pens;
+  for (const InkLayer& l : layers) pens.push_back(l.pen);
+  if (pens.size() > static_cast<std::size_t>(kMaxPens)) {
+    throw Error(rendering, "has " + std::to_string(pens.size()) + " colours; at most " +
+                               std::to_string(kMaxPens) + " pens are measured");
+  }
+  const Separation sep = separate(image, pens);
+  std::vector<double> targets;
+  for (const DensityMap& c : sep.coverage) targets.push_back(c.total());
+  ColourEvalOptions eo;
+  eo.sigmas = eval.sigmas;
+  eo.supersample = eval.supersample;
+  eo.point_count = eval.point_count;
+  if (eo.sigmas.empty() && eo.point_count == 0) {
+    for (const InkLayer& l : layers) eo.point_count += estimate_point_count(l.drawing);
+    if (eo.point_count == 0) throw Error(rendering, "the drawing is empty: give --sigma");
+  }
+  const ColourReport r = evaluate_colour(layers, image, targets, eo);
+  print_colour(r, layers, targets, input.empty() ? "built-in sample" : input, rendering,
+               eo.point_count, json);
+}
+
 }  // namespace
 
 Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
@@ -137,17 +242,24 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
       "input's darkness with the same Gaussian, and reports the ink ratio, MAE, RMSE, PSNR,\n"
       "SSIM, the tone curve and the tone exponent gamma (pixel-weighted fit of r = e^b d^gamma).\n"
       "Default sigmas: 1x and 2x the mean point spacing h = sqrt(W H / n); n from --points,\n"
-      "else the drawing's distinct vertices plus dots. See docs/evaluate.md.\n\n"
+      "else the drawing's distinct vertices plus dots. Darkness is taken in the tone space the\n"
+      "SVG records (scribble writes it), else --tone-space, else linear. See docs/evaluate.md.\n"
+      "A file in colour (render --pens: inks other than black) is measured in colour: mean and\n"
+      "95th-percentile Delta E (CIE76, CIEDE2000) and L* error of the blurred composite\n"
+      "against the blurred photo, and each pen's ink against the photo separated into the\n"
+      "file's pens (docs/colour.md).\n\n"
       "Examples:\n"
       "  scribble evaluate photo.png out.svg\n"
       "  scribble evaluate out.svg            # against the built-in sample\n"
       "  scribble evaluate photo.png out.svg --points 10000 --json > tone.json\n"
       "  scribble evaluate chart.png out.svg --sigma 2 4 8\n"
+      "  scribble render photo.jpg -o cmyk.svg --pens cmyk && scribble evaluate photo.jpg "
+      "cmyk.svg\n"
       "  scribble chart --kind patches -o p.png && scribble render p.png -o p.svg &&\n"
       "    scribble evaluate p.png p.svg --patches");
   struct Args {
     std::vector<std::string> files;  // [INPUT] RENDERING
-    std::string input, rendering;
+    std::string input, rendering, tone_space;
     EvalOptions eval;
     bool json = false;
   };
@@ -167,6 +279,8 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--patches", args->eval.patches,
                 "INPUT is a patches chart: also measure each patch and fit gamma to them");
   cmd->add_flag("--json", args->json, "Print the report as JSON on stdout");
+  add_tone_space_option(*cmd, args->tone_space,
+                        "; default: the one the SVG records, else linear; not used in colour");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     args->eval.validate();
@@ -174,15 +288,30 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
     const bool estimated_n = args->eval.sigmas.empty() && args->eval.point_count == 0;
     args->input = args->files.size() == 2 ? args->files[0] : "";
     args->rendering = args->files.back();
-    const Image image = load_input(args->input, global);
+    const std::optional<ToneSpace> asked =
+        args->tone_space.empty() ? std::nullopt : std::optional(parse_tone_space(args->tone_space));
+    const Image image = load_input(args->input, global, true);  // colour, if the file is
     check_memory(global, image.width, image.height, 0.0);
-    const Drawing drawing = source_drawing(read_svg_file(args->rendering));
-    const ToneReport report = evaluate(drawing, darkness(image), args->eval);
+    const SvgFile inks = read_svg_inks(args->rendering);
+    const std::vector<InkLayer> layers = ink_layers(inks, args->rendering);
+    if (!all_black(layers)) {
+      if (args->eval.patches) throw Error("--patches", "measures one black pen, not colour");
+      return evaluate_in_colour(layers, image, args->input, args->rendering, args->eval,
+                                args->json);
+    }
+    // One black pen: read as one drawing (one width for all of it).
+    const SvgFile file = layers.size() == 1 ? inks : read_svg_file(args->rendering);
+    const ToneSpace space = asked ? *asked : file.tone_space.value_or(kDefaultToneSpace);
+    const std::string space_note =
+        std::string(tone_space_name(space)) + (asked             ? " (--tone-space)"
+                                               : file.tone_space ? " (recorded in the file)"
+                                                                 : " (the default)");
+    const ToneReport report = evaluate(source_drawing(file), darkness(image, space), args->eval);
     const std::string target = args->input.empty() ? "built-in sample" : args->input;
     if (args->json) {
-      print_json(report, target, args->rendering);
+      print_json(report, target, args->rendering, space);
     } else {
-      print_table(report, target, args->rendering, estimated_n);
+      print_table(report, target, args->rendering, estimated_n, space_note);
     }
   };
 }

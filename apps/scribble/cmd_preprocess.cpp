@@ -37,7 +37,7 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble preprocess photo.jpg -o pre.png --contrast 8\n"
       "  scribble preprocess photo.png -o - --no-dither > rounded.png");
   struct Args {
-    std::string input, output, contrast;
+    std::string input, output, contrast, tone_space;
     PreprocessOptions tone;
     bool no_dither = false;
   };
@@ -46,14 +46,23 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("-o,--output", args->output, "Output PNG path, or - for stdout")->required();
   add_preprocess_options(*cmd, args->tone, args->contrast);
   cmd->add_flag("--no-dither", args->no_dither, "Round to 8 bits instead of error diffusion");
+  add_tone_space_option(*cmd, args->tone_space, "; the output is encoded back the same way");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();
+    const ToneSpace space =
+        args->tone_space.empty() ? kDefaultToneSpace : parse_tone_space(args->tone_space);
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, 0.0);
-    const DensityMap pre = preprocess(darkness(image), args->tone);
-    write_grey_png(quantize_grey8(pre, !args->no_dither), image.width, image.height, args->output);
+    const DensityMap pre = preprocess(darkness(image, space), args->tone);
+    // quantize_grey8 writes 1 - d as the pixel value: the darkness d of pixel space.
+    std::vector<double> as_pixel(pre.values().size());
+    for (std::size_t i = 0; i < as_pixel.size(); ++i) {
+      as_pixel[i] = 1.0 - grey_of_darkness(pre.values()[i], space);
+    }
+    const DensityMap out(pre.width(), pre.height(), std::move(as_pixel));
+    write_grey_png(quantize_grey8(out, !args->no_dither), image.width, image.height, args->output);
     summary(global, "wrote " + args->output + " (" + std::to_string(image.width) + "x" +
                         std::to_string(image.height) + ")");
   };

@@ -37,7 +37,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "  scribble stipple photo.png -o - -n 5000 --preprocess | scribble connect --style tsp -o "
       "tsp.svg");
   struct Args {
-    std::string input, output, method = "cccvt", contrast;
+    std::string input, output, method = "cccvt", contrast, tone_space;
     PreprocessOptions tone;
     bool preprocess = false;
     int count = StippleOptions{}.count;
@@ -66,6 +66,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "Lloyd iterations (default " + std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->seed, "Random seed (default 1)");
   add_threads_option(*cmd, args->threads);
+  add_tone_space_option(*cmd, args->tone_space);
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     const auto start = std::chrono::steady_clock::now();
@@ -76,6 +77,8 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     if (args->iterations >= 0) so.max_iterations = args->iterations;
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();
+    const ToneSpace space =
+        args->tone_space.empty() ? kDefaultToneSpace : parse_tone_space(args->tone_space);
     // "-" writes the point format to stdout (for piping into `scribble connect`).
     const std::string ext = args->output == "-" ? "txt" : extension_of(args->output);
     if (ext != "txt" && ext != "tsp") {  // fail before any work
@@ -89,7 +92,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     }
 
     const Image image = load_input(args->input, global);
-    const DensityMap original = darkness(image);
+    const DensityMap original = darkness(image, space);
     const double ink = original.total();
     if (!(ink > 0.0)) {
       throw Error(args->input.empty() ? "sample image" : args->input,
@@ -130,7 +133,9 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       io.target_ink = ink;
       if (cmd->count("--dot-diameter") > 0) io.fixed_width = args->dot_diameter;
       apply_equal_ink(d, io);
-      write_drawing(d, args->output);
+      WriteOptions wo;
+      wo.tone_space = space;
+      write_drawing(d, args->output, wo);
     }
     char line[256];
     std::snprintf(line, sizeof line,

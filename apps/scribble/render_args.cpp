@@ -43,9 +43,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--pen-file", a.pen_file,
                  "Colour: pens from a file, one 'name colour [width_mm]' per line (a width "
                  "solves that pen's count)");
-  cmd.add_option("--tone-space", a.tone_space,
-                 "How pixel values become darkness: pixel (default, the paper's d = 1 - v) or "
-                 "linear (d = 1 - linear light, what the eye sees; docs/colour.md)");
+  add_tone_space_option(cmd, a.tone_space, "; recorded in the SVG");
   add_plot_options(cmd, a.plot);
 }
 

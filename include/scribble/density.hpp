@@ -55,14 +55,19 @@ class DensityMap {
 };
 
 // How a pixel value becomes darkness (docs/colour.md, "Tone space"): kPixel takes the stored
-// (gamma-encoded) value as reflectance, d = 1 - v (the paper's rule, our default); kLinear
-// decodes it first, d = 1 - srgb_to_linear(v), so the drawing reflects the light the photo
-// shows (sRGB 128 -> 78 % ink instead of 50 %).
+// (gamma-encoded) value as reflectance, d = 1 - v (the paper's rule); kLinear decodes it
+// first, d = 1 - srgb_to_linear(v), so the drawing reflects the light the photo shows (sRGB
+// 128 -> 78 % ink instead of 50 %). The default is kLinear: measured in CIELAB lightness
+// against the photo it is 5-10x closer (docs/colour.md has the table).
 enum class ToneSpace { kPixel, kLinear };
+constexpr ToneSpace kDefaultToneSpace = ToneSpace::kLinear;
 // "pixel" or "linear" (any case); OptionError("tone_space", ...) with did-you-mean otherwise.
 ToneSpace parse_tone_space(std::string_view name);
+std::string_view tone_space_name(ToneSpace space);
 
 // Darkness of every pixel in `space` (0 = white, no ink; 1 = black).
-DensityMap darkness(const Image& image, ToneSpace space = ToneSpace::kPixel);
+DensityMap darkness(const Image& image, ToneSpace space = kDefaultToneSpace);
+// The grey pixel value (0 = black .. 1 = white) whose darkness in `space` is d, d in [0, 1].
+double grey_of_darkness(double d, ToneSpace space);
 
 }  // namespace scribble

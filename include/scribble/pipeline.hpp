@@ -75,9 +75,8 @@ struct RenderOptions {
   // Placement on the page; plot.pen_width_mm > 0 gives a real pen, so the count is solved.
   PlotOptions plot;
   CalibrationOptions calibration;
-  // How pixel values become the darkness drawn (density.hpp); the default keeps the paper's
-  // rule (docs/colour.md, "Tone space", has the measurement).
-  ToneSpace tone_space = ToneSpace::kPixel;
+  // How pixel values become the darkness drawn (density.hpp; docs/colour.md, "Tone space").
+  ToneSpace tone_space = kDefaultToneSpace;
   // Set: replaces the stages' own callbacks. Render k of N reports its stages as "stipple k/N"
   // ("coarse" for the reduced problem, "estimate" for the pen's first guess, "preview" for the
   // full-size render that is only measured, "tour final" for the kept render's tour, and
@@ -94,7 +93,7 @@ struct RenderResult {
   StippleResult stipples;
   InkReport ink;
   double image_ink = 0.0;                    // sum d of the original image
-  ToneSpace tone_space = ToneSpace::kPixel;  // of d: measure against darkness(image, tone_space)
+  ToneSpace tone_space = kDefaultToneSpace;  // of d: measure against darkness(image, tone_space)
   bool preprocessed = false;
   int count = 0;    // points (or rectangles) used; solved with a pen
   PlotResult plot;  // `drawing` placed on the page and its strokes ordered, as it is written

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scribble/density.hpp"
 #include "scribble/drawing.hpp"
 #include "scribble/units.hpp"
 
@@ -140,6 +141,9 @@ struct PlotResult {
   PlotStats before;                    // mm: placed, before optimising
   PlotStats after;                     // mm: `drawing` as it is written
   double seconds = 0.0;                // plot_seconds(after, speeds)
+  // Set by render(): the tone space its darkness was drawn in, so a file written from this
+  // records it (SVG) and is measured in it again.
+  std::optional<ToneSpace> tone_space;
 };
 
 // The plot stage: places the drawing, optimises its strokes and measures it. Every front end

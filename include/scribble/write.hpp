@@ -51,6 +51,9 @@ struct WriteOptions {
   // SVG: recorded on the root (data-scribble-placement), so a drawing placed on a page can be
   // measured against its source image again (read_svg_file, evaluate).
   std::optional<Placement> placement;
+  // SVG: recorded on the root (data-scribble-tone-space="pixel|linear"), so `evaluate` measures
+  // the drawing in the tone space it was drawn in.
+  std::optional<ToneSpace> tone_space;
   // G-code: dialect, pen commands, feeds, origin. HPGL: 40 plotter units per mm, y up,
   // SP<layer> per layer.
   GcodeOptions gcode;

@@ -112,6 +112,7 @@ def render(
     line_width: float = 0.0,
     compensate: bool = True,
     calibrate: int = 2,
+    tone_space: str = "linear",
     page: Optional[str] = None,
     landscape: bool = False,
     margin: Union[Length, Sequence[Length]] = "10mm",
@@ -143,12 +144,17 @@ def render(
     """The whole pipeline, as `scribble render`."""
 
 def preprocess(
-    image: ImageLike, *, contrast: float = float("inf"), exponent: float = 2.0
+    image: ImageLike,
+    *,
+    contrast: float = float("inf"),
+    exponent: float = 2.0,
+    tone_space: str = "linear",
 ) -> npt.NDArray[np.float64]:
     """The paper's pre-processed density, (H, W) in 0..1 (1 = black)."""
 
-def darkness(image: ImageLike) -> npt.NDArray[np.float64]:
-    """1 - grey, (H, W); its sum is the image's ink (pixels^2)."""
+def darkness(image: ImageLike, *, tone_space: str = "linear") -> npt.NDArray[np.float64]:
+    """1 - the grey's linear light ("linear") or 1 - grey ("pixel"), (H, W); its sum is the
+    image's ink (pixels^2)."""
 
 def stipple(
     image: ImageLike,
@@ -161,6 +167,7 @@ def stipple(
     preprocess: Optional[bool] = False,
     contrast: float = float("inf"),
     exponent: float = 2.0,
+    tone_space: str = "linear",
     progress: Optional[ProgressFn] = None,
 ) -> npt.NDArray[np.float64]:
     """Equal-ink stipples, an (n, 2) array of x, y in pixels."""
@@ -199,6 +206,7 @@ def evaluate(
     points: Optional[int] = None,
     bins: int = 16,
     supersample: int = 4,
+    tone_space: Optional[str] = None,
     progress: Optional[ProgressFn] = None,
 ) -> Dict[str, Any]:
     """ink_ratio, target_ink, rendered_ink, point_count, spacing, per_sigma: [{sigma, gamma,

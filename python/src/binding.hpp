@@ -40,13 +40,14 @@ enum Group : unsigned {
   kStyle = 1u << 8,         // style
   kPreprocessOn = 1u << 9,  // preprocess (True, False, None: the style's default)
   kTargetInk = 1u << 10,    // ink: connect()'s equal-ink target
+  kTone = 1u << 11,         // tone_space
 };
 
 // What each function takes.
 constexpr unsigned kRenderKeywords = kStyle | kPreprocessOn | kPreprocess | kStipple | kTour |
-                                     kInk | kCalibrate | kPlot | kWrite | kProgress;
-constexpr unsigned kPreprocessKeywords = kPreprocess;
-constexpr unsigned kStippleKeywords = kPreprocessOn | kPreprocess | kStipple | kProgress;
+                                     kInk | kCalibrate | kPlot | kWrite | kProgress | kTone;
+constexpr unsigned kPreprocessKeywords = kPreprocess | kTone;
+constexpr unsigned kStippleKeywords = kPreprocessOn | kPreprocess | kStipple | kProgress | kTone;
 constexpr unsigned kConnectKeywords = kStyle | kTour | kInk | kTargetInk | kProgress;
 constexpr unsigned kTspKeywords = kTour | kProgress;
 constexpr unsigned kSaveKeywords = kPlot | kWrite;  // Drawing.save(), stats(), to_svg()
@@ -127,7 +128,8 @@ struct PyDrawing {
   std::optional<InkReport> ink;
   double image_ink = 0.0;
   std::string style;
-  std::optional<PlotResult> plotted;  // plot(drawing, plot) when the render made it
+  std::optional<PlotResult> plotted;    // plot(drawing, plot) when the render made it
+  std::optional<ToneSpace> tone_space;  // the render's: saved SVGs record it, evaluate() uses it
 };
 
 void define_drawing(py::module_& m);

@@ -33,8 +33,10 @@ Plotted plotted(const PyDrawing& d, const py::kwargs& kwargs, Format format) {
   const PlotOptions po = plot_options(args.plot, format);
   write_options(args.plot);  // checked before the work
   if (d.plotted && kwargs.empty() && format != Format::kGcode) return {*d.plotted, args.plot};
-  return {call_released(py::none(), [&](const ProgressCallback&) { return plot(d.drawing, po); }),
-          args.plot};
+  PlotResult r =
+      call_released(py::none(), [&](const ProgressCallback&) { return plot(d.drawing, po); });
+  r.tone_space = d.tone_space;
+  return {std::move(r), args.plot};
 }
 
 PyDrawing make_drawing(double width, double height, const py::iterable& lines,

@@ -110,7 +110,7 @@ struct Keyword {
 };
 
 // clang-format off
-constexpr std::array<Keyword, 46> kKeywords{{
+constexpr std::array<Keyword, 47> kKeywords{{
   {"preprocess", kPreprocessOn, "preprocess", [](Args& a, std::string_view k, const py::handle& v) {
      if (!v.is_none()) a.render.preprocess = boolean(k, v); }},
   {"contrast", kPreprocess, "contrast", [](Args& a, std::string_view k, const py::handle& v) {
@@ -198,6 +198,8 @@ constexpr std::array<Keyword, 46> kKeywords{{
      a.render.connect.style = parse_style(text(k, v)); }},
   {"ink", kTargetInk, "target_ink", [](Args& a, std::string_view k, const py::handle& v) {
      a.render.ink.target_ink = number(k, v); }},
+  {"tone_space", kTone, "tone_space", [](Args& a, std::string_view k, const py::handle& v) {
+     a.render.tone_space = parse_tone_space(text(k, v)); }},
   // evaluate()'s own parameters, for its errors
   {"points", 0, "point_count", nullptr},
   {"sigmas", 0, "sigmas", nullptr},

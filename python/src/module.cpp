@@ -38,6 +38,7 @@ PyDrawing render_image(const py::handle& image, const py::kwargs& kwargs) {
   d.image_ink = r.image_ink;
   d.style = std::string(style_name(ro.connect.style));
   d.plotted = std::move(r.plot);
+  d.tone_space = r.tone_space;
   return d;
 }
 
@@ -47,13 +48,13 @@ py::array_t<double> preprocess_image(const py::handle& image, const py::kwargs& 
   args.render.preprocessing.validate();
   const Image img = to_image(image);
   const DensityMap p = call_released(py::none(), [&](const ProgressCallback&) {
-    return preprocess(darkness(img), args.render.preprocessing);
+    return preprocess(darkness(img, args.render.tone_space), args.render.preprocessing);
   });
   return from_raster(p.values(), p.width(), p.height());
 }
 
-py::array_t<double> darkness_of(const py::handle& image) {
-  const DensityMap d = darkness(to_image(image));
+py::array_t<double> darkness_of(const py::handle& image, const std::string& tone_space) {
+  const DensityMap d = darkness(to_image(image), parse_tone_space(tone_space));
   return from_raster(d.values(), d.width(), d.height());
 }
 
@@ -67,7 +68,7 @@ py::array_t<double> stipple_image(const py::handle& image, const py::kwargs& kwa
   const bool pre = args.render.preprocess.value_or(false);  // as the CLI: off for stipples
   const Image img = to_image(image);
   const StippleResult r = call_released(args.progress, [&](const ProgressCallback& progress) {
-    const DensityMap original = darkness(img);
+    const DensityMap original = darkness(img, args.render.tone_space);
     so.progress = progress;
     return stipple(pre ? preprocess(original, args.render.preprocessing) : original, so);
   });
@@ -151,28 +152,33 @@ py::dict sigma_dict(const SigmaReport& s) {
 py::dict evaluate_drawing(const py::handle& image, const py::handle& drawing,
                           const std::optional<std::vector<double>>& sigmas,
                           const std::optional<int>& points, int bins, int supersample,
+                          const std::optional<std::string>& tone_space,
                           const py::object& progress) {
   Drawing d;
   EvalOptions eo;
+  std::optional<ToneSpace> space;  // the drawing's: a render's, or recorded in its SVG
   if (py::isinstance<PyDrawing>(drawing)) {
     const auto& pd = drawing.cast<const PyDrawing&>();
     d = pd.drawing;
     eo.point_count = pd.points;
+    space = pd.tone_space;
   } else {
     const std::string path = py::str(py::module_::import("os").attr("fspath")(drawing));
-    d = call_released(py::none(), [&](const ProgressCallback&) {
-      return source_drawing(read_svg_file(path));  // a page plot back on its image
-    });
+    const SvgFile file =
+        call_released(py::none(), [&](const ProgressCallback&) { return read_svg_file(path); });
+    d = source_drawing(file);  // a page plot back on its image
+    space = file.tone_space;
   }
   if (sigmas) eo.sigmas = *sigmas;
   if (points) eo.point_count = *points;
   eo.bins = bins;
   eo.supersample = supersample;
   eo.validate();
+  if (tone_space) space = parse_tone_space(*tone_space);
   const Image img = to_image(image);
   const ToneReport t = call_released(progress, [&](const ProgressCallback& p) {
     eo.progress = p;
-    return evaluate(d, darkness(img), eo);
+    return evaluate(d, darkness(img, space.value_or(kDefaultToneSpace)), eo);
   });
   py::list per_sigma;
   for (const SigmaReport& s : t.per_sigma) per_sigma.append(sigma_dict(s));
@@ -219,18 +225,23 @@ PYBIND11_MODULE(_scribble, m) {
         "The whole pipeline: pre-processing, stippling, connecting at equal ink, calibration, "
         "placement on a page. Keywords as the CLI's `render` flags: style='tsp', points=5000, "
         "seed=1, preprocess, contrast, exponent, method, iterations, threads, time, kicks, "
-        "line_width, compensate, calibrate=2, page, landscape, margin, align, rotate, width, "
+        "line_width, compensate, calibrate=2, tone_space='linear', page, landscape, margin, align, "
+        "rotate, width, "
         "pen_width, dot_size, optimize, pen_circles, speed, travel_speed, pen_lift, the "
         "writer keywords of Drawing.save(), and progress. Returns a Drawing.");
   m.def("preprocess", &preprocess_image, "image"_a,
         "The paper's pre-processing: the (H, W) float64 density p = ((1 + (K-1) d) / K)^E of "
-        "darkness d, for contrast=K (default inf: p = d^E) and exponent=E (default 2).");
-  m.def("darkness", &darkness_of, "image"_a,
-        "Darkness d = 1 - grey as an (H, W) float64 array; its sum is the image's ink.");
+        "darkness d (in tone_space='linear' or 'pixel', as darkness()), for contrast=K "
+        "(default inf: p = d^E) and exponent=E (default 2).");
+  m.def("darkness", &darkness_of, "image"_a, py::kw_only(),
+        "tone_space"_a = std::string(tone_space_name(kDefaultToneSpace)),
+        "Darkness as an (H, W) float64 array, its sum the image's ink: d = 1 - the linear "
+        "light of the sRGB grey (tone_space='linear', the default), or d = 1 - grey "
+        "('pixel', the paper's).");
   m.def("stipple", &stipple_image, "image"_a,
         "Equal-ink stipples: an (n, 2) float64 array of x, y in pixels. Keywords as the CLI's "
         "`stipple`: points=10000, method='cccvt', iterations=20, seed=1, threads=0, "
-        "preprocess=False, contrast, exponent, progress.");
+        "preprocess=False, contrast, exponent, tone_space='linear', progress.");
   m.def("connect", &connect_points, "points"_a, "width"_a = py::none(), "height"_a = py::none(),
         "Connects (n, 2) points inside the frame [0, width] x [0, height] (default: their "
         "extent) into a Drawing. Keywords: style='delaunay', time=30, kicks, seed (tsp), "
@@ -241,10 +252,12 @@ PYBIND11_MODULE(_scribble, m) {
         "time=1 (seconds), kicks=-1 (a count makes it machine-independent), seed=1, progress.");
   m.def("evaluate", &evaluate_drawing, "image"_a, "drawing"_a, py::kw_only(),
         "sigmas"_a = py::none(), "points"_a = py::none(), "bins"_a = 16, "supersample"_a = 4,
-        "progress"_a = py::none(),
+        "tone_space"_a = py::none(), "progress"_a = py::none(),
         "How faithfully `drawing` (a Drawing, or the path of an SVG scribble wrote) reproduces "
         "the tone of `image`: ink_ratio and, per blur sigma (default 1 and 2 point spacings), "
-        "gamma, mae, rmse, psnr, ssim and the tone curve.");
+        "gamma, mae, rmse, psnr, ssim and the tone curve. The darkness is taken in the "
+        "drawing's tone space (a render's, or the one its SVG records), unless tone_space= "
+        "('linear' or 'pixel') is given; else linear.");
   m.def("sample_image", &sample,
         "The built-in sample photograph (camera.png) as an (H, W) float32 grey array in 0..1.");
 }

@@ -89,10 +89,16 @@ def test_tsp_is_a_permutation(photo):
 
 
 def test_preprocess_and_darkness(photo):
-    d = scribble.darkness(photo)
+    d = scribble.darkness(photo, tone_space="pixel")
     assert d.shape == (120, 160) and d.dtype == np.float64
     np.testing.assert_allclose(d, 1 - photo / 255.0, atol=1e-6)
-    np.testing.assert_allclose(scribble.preprocess(photo), d**2, atol=1e-6)
+    np.testing.assert_allclose(scribble.preprocess(photo, tone_space="pixel"), d**2, atol=1e-6)
+    v = photo / 255.0  # the default: 1 - the sRGB value decoded to linear light
+    light = np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+    np.testing.assert_allclose(scribble.darkness(photo), 1 - light, atol=1e-6)
+    np.testing.assert_allclose(scribble.preprocess(photo), (1 - light) ** 2, atol=1e-6)
+    with pytest.raises(ValueError, match="tone_space"):
+        scribble.darkness(photo, tone_space="gamma")
     p = scribble.preprocess(photo, contrast=4)
     assert p.min() >= (1 / 4) ** 2 - 1e-9 and p.max() <= 1 + 1e-9
 
@@ -123,6 +129,19 @@ def test_render_save_evaluate_round_trip(photo, tmp_path):
         curve = s["curve"]
         assert curve["count"].sum() == 160 * 120 and len(curve["target"]) == 16
     assert len(direct["per_sigma"]) == 2 and direct["point_count"] == 1500
+
+
+def test_the_tone_space_travels_with_the_drawing(photo, tmp_path):
+    # Drawn for pixel darkness: the file records it and evaluate measures in it again, so
+    # the ink holds; measured against linear darkness the same drawing is far too light.
+    d = scribble.render(photo, points=800, calibrate=0, tone_space="pixel")
+    d.save(tmp_path / "p.svg", page="a6")
+    assert 'data-scribble-tone-space="pixel"' in (tmp_path / "p.svg").read_text()
+    for drawing in (d, tmp_path / "p.svg"):
+        assert scribble.evaluate(photo, drawing)["ink_ratio"] == pytest.approx(1.0, abs=0.06)
+    lin = scribble.evaluate(photo, d, tone_space="linear")["ink_ratio"]
+    ink = {s: scribble.darkness(photo, tone_space=s).sum() for s in ("pixel", "linear")}
+    assert lin == pytest.approx(ink["pixel"] / ink["linear"], rel=0.06) and lin < 0.95
 
 
 def test_drawing_from_lines_and_the_writers(tmp_path):

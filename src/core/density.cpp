@@ -95,8 +95,16 @@ double linear_to_srgb(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
+namespace {
+constexpr std::string_view kToneSpaceNames[] = {"pixel", "linear"};  // in ToneSpace's order
+}  // namespace
+
+std::string_view tone_space_name(ToneSpace space) {
+  return kToneSpaceNames[static_cast<int>(space)];
+}
+
 ToneSpace parse_tone_space(std::string_view name) {
-  static constexpr std::string_view kNames[] = {"pixel", "linear"};
+  const auto& kNames = kToneSpaceNames;
   if (same_name(name, kNames[0])) return ToneSpace::kPixel;
   if (same_name(name, kNames[1])) return ToneSpace::kLinear;
   const std::string hint = did_you_mean(name, kNames);
@@ -111,6 +119,11 @@ DensityMap darkness(const Image& image, ToneSpace space) {
     d[i] = 1.0 - (space == ToneSpace::kLinear ? srgb_to_linear(v) : v);
   }
   return DensityMap(image.width, image.height, std::move(d));
+}
+
+double grey_of_darkness(double d, ToneSpace space) {
+  const double reflectance = 1.0 - std::clamp(d, 0.0, 1.0);
+  return space == ToneSpace::kLinear ? linear_to_srgb(reflectance) : reflectance;
 }
 
 }  // namespace scribble

@@ -155,10 +155,16 @@ void measure_chart(const Coverage& coverage, const DensityMap& target, const Eva
   } catch (const Error&) {
     throw not_a_chart();
   }
-  const DensityMap expected = darkness(make_chart(ChartKind::kPatches, w, h));
-  for (std::size_t i = 0; i < expected.values().size(); ++i) {
-    if (std::abs(expected.values()[i] - target.values()[i]) > 0.6 / 255.0) throw not_a_chart();
-  }
+  // The chart's darkness in either tone space; the patches are measured in the target's.
+  const Image chart = make_chart(ChartKind::kPatches, w, h);
+  auto matches = [&](ToneSpace space) {
+    const DensityMap expected = darkness(chart, space);
+    for (std::size_t i = 0; i < expected.values().size(); ++i) {
+      if (std::abs(expected.values()[i] - target.values()[i]) > 0.6 / 255.0) return false;
+    }
+    return true;
+  };
+  if (!matches(ToneSpace::kPixel) && !matches(ToneSpace::kLinear)) throw not_a_chart();
   int inset = options.patch_inset;
   if (inset < 0) inset = report.spacing > 0.0 ? static_cast<int>(std::ceil(report.spacing)) : 2;
   report.patches = measure_patches(coverage, patches, inset);

@@ -81,10 +81,12 @@ bool is_white(std::string_view paint) {
 
 class SvgReader {
  public:
-  SvgReader(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+  SvgReader(std::string_view text, const std::string& name, bool by_colour)
+      : text_(text), name_(name), by_colour_(by_colour) {}
 
   double mm_per_unit() const { return mm_per_unit_; }
   const std::optional<Placement>& placement() const { return placement_; }
+  const std::optional<ToneSpace>& tone_space() const { return tone_space_; }
   Drawing read() {
     try {
       scan();
@@ -93,7 +95,13 @@ class SvgReader {
     }
     if (!root_seen_) fail(text_.size(), "no <svg> element");
     if (!root_closed_) fail(text_.size(), "unexpected end of file inside <svg>");
-    return std::move(out_);
+    return pens_.empty() ? out_ : pens_.front().ink.drawing;
+  }
+  // By colour: every ink's drawing, in the order first drawn (read() returns the first).
+  std::vector<SvgInk> inks() const {
+    std::vector<SvgInk> out;
+    for (const Ink& k : pens_) out.push_back(k.ink);
+    return out;
   }
 
  private:
@@ -363,6 +371,13 @@ class SvgReader {
     base_.e = -x0;
     base_.f = -y0;
     if (const Attribute* a = attribute("data-scribble-placement")) read_placement(*a);
+    if (const Attribute* a = attribute("data-scribble-tone-space")) {
+      try {
+        tone_space_ = parse_tone_space(trim(a->value));
+      } catch (const Error&) {
+        fail(a->at, "data-scribble-tone-space must be pixel or linear");
+      }
+    }
   }
 
   // Where the drawing's source frame lies on the page (written by scribble for page plots).
@@ -399,6 +414,28 @@ class SvgReader {
     if (!state.ctm.is_similarity()) fail(at, "non-uniform or degenerate transform");
   }
 
+  // One pen's drawing: all of them in one, or (by colour) one per paint.
+  struct Ink {
+    SvgInk ink;
+    std::optional<double> line_width, dot_diameter;
+  };
+  Ink& ink_of(std::string_view paint) {
+    std::string key;
+    if (by_colour_) {
+      for (char c : paint.substr(0, 64)) {
+        if (!detail::is_svg_space(c))
+          key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      }
+      if (key.empty()) key = "black";  // SVG's initial fill (and the ink of an unset stroke)
+    }
+    for (Ink& k : pens_) {
+      if (k.ink.paint == key) return k;
+    }
+    if (pens_.size() >= kMaxInks) fail(pos_, "more than " + std::to_string(kMaxInks) + " colours");
+    pens_.push_back({{key, out_}, std::nullopt, std::nullopt});
+    return pens_.back();
+  }
+
   void set_pen(std::optional<double>& pen, double value, const char* what, std::size_t at) {
     if (!std::isfinite(value)) fail(at, std::string(what) + " overflows");
     if (!pen) {
@@ -413,8 +450,9 @@ class SvgReader {
   void add_subpaths(std::vector<detail::Subpath>& subpaths, const State& state, std::size_t at) {
     if (subpaths.empty() || is_none(state.stroke) || state.stroke_width == 0.0) return;
     check_drawable(state, at);
-    set_pen(line_width_, state.stroke_width * state.ctm.scale(), "stroke width", at);
-    out_.line_width = *line_width_;
+    Ink& ink = ink_of(state.stroke);
+    set_pen(ink.line_width, state.stroke_width * state.ctm.scale(), "stroke width", at);
+    ink.ink.drawing.line_width = *ink.line_width;
     for (detail::Subpath& s : subpaths) {
       // Transformed in place and moved: a copy would double the peak memory of a long path.
       for (Point& p : s.points) {
@@ -424,7 +462,7 @@ class SvgReader {
       Polyline line;
       line.closed = s.closed;
       line.points = std::move(s.points);
-      out_.lines.push_back(std::move(line));
+      ink.ink.drawing.lines.push_back(std::move(line));
     }
   }
 
@@ -495,8 +533,9 @@ class SvgReader {
       if (r < 0.0) fail(at, "negative circle radius");
       if (r == 0.0 || is_none(state.fill)) return;
       check_drawable(state, at);
-      set_pen(dot_diameter_, 2.0 * r * state.ctm.scale(), "dot diameter", at);
-      out_.dot_diameter = *dot_diameter_;
+      Ink& ink = ink_of(state.fill);
+      set_pen(ink.dot_diameter, 2.0 * r * state.ctm.scale(), "dot diameter", at);
+      ink.ink.drawing.dot_diameter = *ink.dot_diameter;
       try {
         budget_.take_vertex(at);
       } catch (const SvgSyntaxError& e) {
@@ -504,7 +543,7 @@ class SvgReader {
       }
       const Point c = state.ctm.apply({number_attribute("cx", 0.0), number_attribute("cy", 0.0)});
       if (!std::isfinite(c.x) || !std::isfinite(c.y)) fail(at, "coordinate overflows");
-      out_.dots.push_back(c);
+      ink.ink.drawing.dots.push_back(c);
     } else if (name == "rect") {
       // A page background is fine; ink in a rectangle cannot be represented.
       if (!(is_none(state.fill) || is_white(state.fill)) ||
@@ -526,30 +565,52 @@ class SvgReader {
   std::vector<Attribute> attributes_;
   Affine base_;
   detail::SvgBudget budget_;
-  std::optional<double> line_width_, dot_diameter_;
-  Drawing out_;
+  bool by_colour_;
+  Drawing out_;  // the frame; drawables go to pens_
+  std::vector<Ink> pens_;
   double mm_per_unit_ = 0.0;
   std::optional<Placement> placement_;
+  std::optional<ToneSpace> tone_space_;
 };
 
 }  // namespace
 
-SvgFile parse_svg_file(std::string_view text, const std::string& name) {
+namespace {
+
+SvgFile parse(std::string_view text, const std::string& name, bool by_colour) {
   if (text.size() > kMaxBytes) throw Error(name, "SVG larger than 64 MiB");
-  SvgReader reader(text, name);
+  SvgReader reader(text, name, by_colour);
   SvgFile file;
   file.drawing = reader.read();
   file.mm_per_unit = reader.mm_per_unit();
   file.placement = reader.placement();
+  file.tone_space = reader.tone_space();
+  if (by_colour) file.inks = reader.inks();
   return file;
+}
+
+}  // namespace
+
+SvgFile parse_svg_file(std::string_view text, const std::string& name) {
+  return parse(text, name, false);
+}
+
+SvgFile parse_svg_inks(std::string_view text, const std::string& name) {
+  return parse(text, name, true);
+}
+
+SvgFile read_svg_inks(const std::string& path) {
+  return parse_svg_inks(detail::read_input(path, kMaxBytes, detail::Content::kText), path);
 }
 
 Drawing parse_svg_drawing(std::string_view text, const std::string& name) {
   return parse_svg_file(text, name).drawing;
 }
 
-Drawing source_drawing(const SvgFile& file) {
-  return file.placement ? unplace(file.drawing, *file.placement) : file.drawing;
+Drawing source_drawing(const SvgFile& file) { return source_drawing(file, file.drawing); }
+
+Drawing source_drawing(const SvgFile& file, const Drawing& drawing) {
+  return file.placement ? unplace(drawing, *file.placement) : drawing;
 }
 
 Drawing read_svg_drawing(const std::string& path) { return read_svg_file(path).drawing; }

@@ -90,6 +90,8 @@ std::string svg_document(const Drawing& d, const std::vector<SvgPen>& pens, cons
     }
     s += std::to_string(p.rotate) + '"';
   }
+  if (o.tone_space)
+    s += " data-scribble-tone-space=\"" + std::string(tone_space_name(*o.tone_space)) + '"';
   s += ">\n";
   // One numbered Inkscape layer (one pen) per group, all its strokes in one <path>.
   int number = 0;
@@ -440,6 +442,7 @@ WriteOptions plot_write_options(const PlotResult& plotted, WriteOptions o, doubl
   o.width_mm = plotted.width_mm;
   o.layer_split_length /= plotted.mm_per_unit;
   o.placement = plotted.placement;
+  o.tone_space = plotted.tone_space;
   const double preview_dpi = dpi > 0 ? dpi : plotted.placement ? kPagePreviewDpi : 0.0;
   if (preview_dpi > 0) o.png_scale = preview_dpi / 25.4 * plotted.mm_per_unit;
   return o;

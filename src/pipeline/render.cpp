@@ -522,6 +522,7 @@ RenderResult render(const Image& image, const RenderOptions& options) {
   RenderResult r = measured_render(job, opts);
   r.tone_space = options.tone_space;
   r.plot = plot(r.drawing, opts.plot);
+  r.plot.tone_space = options.tone_space;
   return r;
 }
 

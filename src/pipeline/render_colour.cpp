@@ -134,6 +134,7 @@ ColourRenderResult render_colour(const Image& image, const ColourOptions& colour
       o.progress = pen_progress(options.progress, pr.pen.name, done, share);
       pr.render = render(coverage_image(coverage), o);
       if (clips(o)) clip_to_support(pr.render, coverage, o);
+      pr.render.plot.tone_space.reset();  // a layer of a colour file, measured in colour
     }
     done += share;
     result.pens.push_back(std::move(pr));

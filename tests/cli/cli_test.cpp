@@ -58,30 +58,37 @@ TEST_F(CliTest, VersionAndHelp) {
   EXPECT_NE(h.out.find("--contrast"), std::string::npos);
 }
 
+// In either tone space: d from the pixel as that space reads it, the paper's squaring, and the
+// result encoded back the same way (block means of the dithered output within 1/255).
 TEST_F(CliTest, PreprocessMatchesFloatFormulaPerBlock) {
-  const std::string out = path("pre.png");
-  Result r = scribble(
-      "preprocess " + scribble::test::data_path("camera.png") + " -o " + out + " --contrast 8",
-      dir_);
-  ASSERT_EQ(r.code, 0) << r.err;
-  const scribble::Image pre = scribble::load_image(out);
   const scribble::Image cam = scribble::load_image(scribble::test::data_path("camera.png"));
-  ASSERT_EQ(pre.width, cam.width);
-  double worst = 0.0;
-  for (int by = 0; by < cam.height; by += 16) {
-    for (int bx = 0; bx < cam.width; bx += 16) {
-      double want = 0.0, got = 0.0;
-      for (int y = by; y < by + 16; ++y) {
-        for (int x = bx; x < bx + 16; ++x) {
-          const double d = 1.0 - cam.at(x, y);
-          want += std::pow((1.0 + 7.0 * d) / 8.0, 2.0);
-          got += 1.0 - pre.at(x, y);
+  for (const scribble::ToneSpace space :
+       {scribble::ToneSpace::kPixel, scribble::ToneSpace::kLinear}) {
+    const std::string name(scribble::tone_space_name(space));
+    const std::string out = path("pre-" + name + ".png");
+    Result r = scribble("preprocess " + scribble::test::data_path("camera.png") + " -o " + out +
+                            " --contrast 8 --tone-space " + name,
+                        dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const scribble::Image pre = scribble::load_image(out);
+    ASSERT_EQ(pre.width, cam.width);
+    const scribble::DensityMap d = scribble::darkness(cam, space);
+    double worst = 0.0;
+    for (int by = 0; by < cam.height; by += 16) {
+      for (int bx = 0; bx < cam.width; bx += 16) {
+        double want = 0.0, got = 0.0;
+        for (int y = by; y < by + 16; ++y) {
+          for (int x = bx; x < bx + 16; ++x) {
+            want +=
+                scribble::grey_of_darkness(std::pow((1.0 + 7.0 * d.at(x, y)) / 8.0, 2.0), space);
+            got += pre.at(x, y);
+          }
         }
+        worst = std::max(worst, std::abs(want - got) / 256.0);
       }
-      worst = std::max(worst, std::abs(want - got) / 256.0);
     }
+    EXPECT_LE(worst, 1.0 / 255.0) << name;
   }
-  EXPECT_LE(worst, 1.0 / 255.0);
 }
 
 TEST_F(CliTest, PreprocessBuiltInSampleAndStdout) {

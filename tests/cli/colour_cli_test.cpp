@@ -97,6 +97,42 @@ TEST_F(ColourCli, LinearToneSpaceDrawsMoreInkForMidTones) {
   EXPECT_NEAR(ink[1], 0.78, 0.06);
 }
 
+// evaluate reads a colour render back: Delta E at two sigmas, and each pen's ink against the
+// photo's separation into the same pens (equal ink per pen, within 2 %).
+TEST_F(ColourCli, EvaluateMeasuresAColourFileInColour) {
+  ASSERT_EQ(run("render -q " + path("in.png") + " -o " + path("c.svg") +
+                " --pens cmyk -n 400 --calibrate 1")
+                .code,
+            0);
+  const Result r = run("evaluate " + path("in.png") + " " + path("c.svg") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"de2000_mean\""), std::string::npos) << r.out;
+  std::size_t at = 0;
+  int pens = 0;
+  while ((at = r.out.find("\"ink_ratio\": ", at)) != std::string::npos) {
+    at += 13;
+    EXPECT_NEAR(std::stod(r.out.substr(at)), 1.0, 0.02) << r.out;
+    ++pens;
+  }
+  EXPECT_GE(pens, 2);  // magenta and cyan at least (red and blue halves)
+  // The same drawing in black is measured as tone, in the tone space the file records.
+  const Result g = run("render -q " + path("in.png") + " -o " + path("g.svg") + " -n 300");
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_NE(slurp_file(path("g.svg")).find("data-scribble-tone-space=\"linear\""),
+            std::string::npos);
+  const Result t = run("evaluate " + path("in.png") + " " + path("g.svg"));
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("linear (recorded in the file)"), std::string::npos) << t.out;
+  const Result p = run("evaluate " + path("in.png") + " " + path("g.svg") + " --tone-space pixel");
+  EXPECT_NE(p.out.find("pixel (--tone-space)"), std::string::npos) << p.out;
+  scribble::test::expect_one_line_error(
+      run("evaluate " + path("in.png") + " " + path("c.svg") + " --patches"), "--patches");
+  std::ofstream(path("odd.svg")) << "<svg viewBox=\"0 0 64 48\"><path d=\"M0 0L9 9\" "
+                                    "stroke=\"rgb(1,2,3)\"/></svg>";
+  scribble::test::expect_one_line_error(run("evaluate " + path("in.png") + " " + path("odd.svg")),
+                                        "rgb(1,2,3)");
+}
+
 TEST_F(ColourCli, BadPensAreOneLineErrorsAndLeaveNoFile) {
   std::ofstream(path("bad.txt")) << "ruby #c01030\nnavy\n";
   const std::string out = path("x.svg");

@@ -69,12 +69,12 @@ TEST(DensityTest, RejectsBadValues) {
   EXPECT_THROW(DensityMap(0, 1, {}), Error);
 }
 
-TEST(DensityTest, DarknessIsOneMinusGrey) {
+TEST(DensityTest, PixelDarknessIsOneMinusGrey) {
   Image img;
   img.width = 2;
   img.height = 1;
   img.grey = {0.25f, 1.0f};
-  const DensityMap d = darkness(img);
+  const DensityMap d = darkness(img, ToneSpace::kPixel);
   EXPECT_NEAR(d.at(0, 0), 0.75, 1e-6);
   EXPECT_NEAR(d.at(1, 0), 0.0, 1e-6);
   EXPECT_NEAR(d.total(), 0.75, 1e-6);
@@ -85,8 +85,18 @@ TEST(Darkness, ToneSpacesPixelAndLinear) {
   img.width = 3;
   img.height = 1;
   img.grey = {0.0f, 128.0f / 255.0f, 1.0f};
-  const DensityMap pixel = darkness(img);
+  const DensityMap pixel = darkness(img, ToneSpace::kPixel);
   const DensityMap linear = darkness(img, ToneSpace::kLinear);
+  EXPECT_EQ(kDefaultToneSpace, ToneSpace::kLinear);  // chosen by measurement, docs/colour.md
+  for (const ToneSpace space : {ToneSpace::kPixel, ToneSpace::kLinear}) {
+    EXPECT_EQ(parse_tone_space(tone_space_name(space)), space);
+    for (double v : {0.0, 0.02, 0.3, 0.5, 0.97, 1.0}) {
+      Image one;
+      one.width = one.height = 1;
+      one.grey = {static_cast<float>(v)};
+      EXPECT_NEAR(grey_of_darkness(darkness(one, space).at(0, 0), space), v, 1e-6);
+    }
+  }
   EXPECT_NEAR(pixel.at(1, 0), 1.0 - 128.0 / 255.0, 1e-6);
   EXPECT_NEAR(linear.at(1, 0), 1.0 - 0.2158, 1e-4);  // sRGB 128 reflects 21.6 % of the light
   for (const DensityMap* d : {&pixel, &linear}) {

@@ -13,7 +13,10 @@
 namespace scribble {
 namespace {
 
-DensityMap chart_target(ChartKind kind, int w, int h) { return darkness(make_chart(kind, w, h)); }
+// The chart as drawn: its pixel values are 1 - d for the darkness d it stands for.
+DensityMap chart_target(ChartKind kind, int w, int h) {
+  return darkness(make_chart(kind, w, h), ToneSpace::kPixel);
+}
 
 Coverage coverage_from(const DensityMap& d, double (*f)(double)) {
   Coverage c;

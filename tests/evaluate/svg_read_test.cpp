@@ -9,6 +9,7 @@
 
 #include "scribble/error.hpp"
 #include "scribble/evaluate.hpp"
+#include "scribble/write.hpp"
 #include "support/synthetic.hpp"
 
 namespace scribble {
@@ -60,6 +61,62 @@ TEST(SvgRead, ReadsAScribbleFile) {
   ASSERT_EQ(d.dots.size(), 2u);
   EXPECT_DOUBLE_EQ(d.dot_diameter, 1.5);
   EXPECT_DOUBLE_EQ(d.dots[1].x, 21.0);
+}
+
+TEST(SvgRead, ToneSpaceIsWrittenAndReadBack) {
+  Drawing d;
+  d.width = 40;
+  d.height = 20;
+  d.line_width = 1.0;
+  d.lines.push_back({{{1, 1}, {30, 10}}, false});
+  for (const ToneSpace space : {ToneSpace::kPixel, ToneSpace::kLinear}) {
+    WriteOptions wo;
+    wo.tone_space = space;
+    const SvgFile f = parse_svg_file(encode_drawing(d, Format::kSvg, wo), "t.svg");
+    ASSERT_TRUE(f.tone_space.has_value());
+    EXPECT_EQ(*f.tone_space, space);
+  }
+  EXPECT_FALSE(parse_svg_file(encode_drawing(d, Format::kSvg), "t.svg").tone_space.has_value());
+  try {
+    parse_svg_file("<svg viewBox=\"0 0 4 4\" data-scribble-tone-space=\"gamma\"></svg>", "t.svg");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pixel or linear"), std::string::npos) << e.what();
+  }
+}
+
+// A colour file: each colour its own drawing with its own width; the one-pen reader refuses
+// the two widths as before.
+TEST(SvgRead, InksGroupTheDrawablesByColour) {
+  const std::string text =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 50\">"
+      "<g stroke=\"#00A0E0\" stroke-width=\"2\" fill=\"none\"><path d=\"M0 0L10 10\"/>"
+      "<path d=\"M5 5L20 5\"/></g>"
+      "<g style=\"stroke:#e0007a;stroke-width:0.5\" fill=\"none\"><path d=\"M1 1L2 2\"/></g>"
+      "<path d=\"M3 3L4 4\" stroke=\"# 0 0 a 0 e 0\" stroke-width=\"2\"/>"
+      "<circle cx=\"7\" cy=\"8\" r=\"1\"/>"
+      "</svg>";
+  const SvgFile f = parse_svg_inks(text, "c.svg");
+  ASSERT_EQ(f.inks.size(), 3u);
+  EXPECT_EQ(f.inks[0].paint, "#00a0e0");
+  EXPECT_EQ(f.inks[0].drawing.lines.size(), 3u);  // spaces and case do not make a new ink
+  EXPECT_DOUBLE_EQ(f.inks[0].drawing.line_width, 2.0);
+  EXPECT_EQ(f.inks[1].paint, "#e0007a");
+  EXPECT_DOUBLE_EQ(f.inks[1].drawing.line_width, 0.5);
+  EXPECT_EQ(f.inks[2].paint, "black");  // a dot's unset fill
+  EXPECT_EQ(f.inks[2].drawing.dots.size(), 1u);
+  EXPECT_DOUBLE_EQ(f.inks[2].drawing.width, 100.0);
+  EXPECT_EQ(f.drawing.lines.size(), 3u);               // the first ink
+  EXPECT_THROW(parse_svg_file(text, "c.svg"), Error);  // one pen: widths 2 and 0.5
+  std::string many = "<svg viewBox=\"0 0 9 9\">";
+  for (int k = 0; k <= kMaxInks; ++k) {
+    many += "<path d=\"M0 0L1 1\" stroke=\"#0000" + std::string(k < 16 ? "0" : "") + [](int v) {
+      char b[8];
+      std::snprintf(b, sizeof b, "%x", v);
+      return std::string(b);
+    }(k) + "\"/>";
+  }
+  EXPECT_THROW(parse_svg_inks(many + "</svg>", "m.svg"), Error);
 }
 
 TEST(SvgRead, PathCommandsAndImplicitRepeats) {

@@ -16,7 +16,7 @@ namespace scribble {
 namespace {
 
 DensityMap camera_density(double contrast) {
-  return preprocess(darkness(sample_image()), PreprocessOptions{contrast, 2.0});
+  return preprocess(darkness(sample_image(), ToneSpace::kPixel), PreprocessOptions{contrast, 2.0});
 }
 
 DensityMap noisy_density(int w, int h, unsigned seed) {

@@ -309,7 +309,7 @@ TEST(StippleCells, ContourIntegralsAreExact) {
   EXPECT_NEAR(s.mx / s.mass, ref.mx / ref.mass, 2e-3);
   EXPECT_NEAR(s.my / s.mass, ref.my / ref.mass, 2e-3);
   // Line integral of a constant density is its length.
-  const DensityMap flat = test::density_of(test::flat_image(10, 10, 0.5));
+  const DensityMap flat(10, 10, std::vector<double>(100, 0.5));
   const detail::CellIntegrator fi(flat, 0.25);
   detail::LineSums line;
   detail::CellSums unused;

@@ -21,7 +21,7 @@ Image ramp_image(int width, int height, double d0, double d1) {
     for (int x = 0; x < width; ++x) {
       const double t = width > 1 ? (x + 0.5) / width : 0.5;
       img.grey[static_cast<std::size_t>(y) * width + x] =
-          static_cast<float>(1.0 - (d0 + (d1 - d0) * t));
+          static_cast<float>(grey_of_darkness(d0 + (d1 - d0) * t, kDefaultToneSpace));
     }
   }
   return img;

@@ -10,7 +10,8 @@
 
 namespace scribble::test {
 
-// Horizontal ramp: darkness rises linearly from `d0` at the left to `d1` at the right.
+// Horizontal ramp: darkness (in the default tone space: darkness(image) gives it back) rises
+// linearly from `d0` at the left to `d1` at the right.
 Image ramp_image(int width, int height, double d0 = 0.0, double d1 = 1.0);
 // Flat image of one darkness.
 Image flat_image(int width, int height, double darkness);
