@@ -4,7 +4,7 @@
 // default), and 100,000 stipples. Per row: the point count, wall time split by stage (from the
 // progress callback: time after a stage reports 1.0 counts as "other": equal ink, calibration
 // checks, plot), renders done, peak RSS, ink ratio, and gamma and MAE at 2h from evaluate()
-// (gamma-encoded darkness, as everywhere in scribble), and for one-stroke styles the tour's
+// (darkness in the default tone space, linear light), and for one-stroke styles the tour's
 // proper self-crossings (there should be none). Rows can be picked by name.
 #include "scribble/pipeline.hpp"
 
