@@ -280,8 +280,11 @@ double count_for_pen(const RenderResult& r, double alpha, double pen_px) {
   return n_want;
 }
 
-// One render at the options' count, or, with a pen width, the count solved for equal ink.
-RenderResult render_for_ink(Job& job, const DensityMap& density, const RenderOptions& options) {
+// One render at the options' count, or, with a pen width, the count solved for equal ink to
+// `tolerance` (ink ratio 1 +- tolerance; at most pen_iterations renders).
+constexpr double kInkTolerance = 0.02;
+RenderResult render_for_ink(Job& job, const DensityMap& density, const RenderOptions& options,
+                            double tolerance = kInkTolerance) {
   RenderResult r = render_once(job, density, options, options.stipple.count);
   if (!(options.plot.pen_width_mm > 0.0)) return r;
   // Pen given: solve n with coverage(n) = ink. Start from the style's power law coverage ~
@@ -291,7 +294,7 @@ RenderResult render_for_ink(Job& job, const DensityMap& density, const RenderOpt
   RenderResult best = r;
   double n_prev = r.count, ratio_prev = r.ink.measured_ratio;
   for (int it = 1; it < options.calibration.pen_iterations; ++it) {
-    if (std::abs(ratio_prev - 1.0) < 0.02 || !(ratio_prev > 0)) break;
+    if (std::abs(ratio_prev - 1.0) < tolerance || !(ratio_prev > 0)) break;
     if (it > 1) n_want = n_prev * std::pow(1.0 / ratio_prev, 1.0 / alpha);
     const double n_next = std::clamp(n_want, 1.0, kMaxPenPoints);
     const int n = static_cast<int>(std::lround(n_next));
@@ -350,13 +353,13 @@ void label_progress(RenderOptions& o, Job& job, std::string_view scale, int k, i
 // worse does not end the passes: on camera at 3000 points, rd-tree's second pass then recovers
 // from its first, gamma 1.040 instead of 0.875.)
 RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::string_view scale,
-                                Calibration& cal) {
+                                Calibration& cal, double ink_tolerance = kInkTolerance) {
   const DensityMap& dark = job.dark;
   const bool pre = *opts.preprocess;
   const int renders = passes + 1;
   label_progress(opts, job, scale, 1, renders);
-  RenderResult r =
-      render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+  RenderResult r = render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts,
+                                  ink_tolerance);
   if (renders == 1) return r;
   // Keep the best render seen: a pass can overshoot where stipples rearrange.
   const double ink_exponent = style_info(opts.connect.style).ink_exponent;
@@ -368,7 +371,8 @@ RenderResult calibrated_renders(Job& job, RenderOptions opts, int passes, std::s
     opts.stipple.count = r.count;  // with a pen, the last solved count is the next first guess
     update_calibration(cal, check, dark, ink_exponent);
     label_progress(opts, job, scale, k, renders);
-    r = render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts);
+    r = render_for_ink(job, calibrated_density(dark, cal, pre, opts.preprocessing), opts,
+                       ink_tolerance);
     check = check_tone(r, dark);  // the last render is only measured, not folded in
     if (check.mae() < best_mae) best = r, best_cal = cal, best_mae = check.mae();
   }
@@ -388,6 +392,10 @@ constexpr double kMinReduction = 3.0;  // below this, the reduced problem saves 
 // (A3 landscape, 0.5 mm pen, voronoi: ~30,000 points).
 constexpr double kMinPenReduction = 1.5;
 constexpr int kFullPasses = 1;
+// The coarse count is solved closer than the full size's 2 %: its error carries over, and a
+// coarse render costs ~1/25 of a full one (A4, 0.3 mm pen: coarse 0.985 became 0.978 at full
+// size, outside 2 %, and cost a second full-size stippling).
+constexpr double kCoarseInkTolerance = 0.005;
 
 // The full-size pass measures a preview: a shorter CCCVT (8 Lloyd iterations instead of 20, no
 // Voronoi balancing, capacities to 1 %) with the count the coarse level solved, its line width
@@ -484,10 +492,15 @@ RenderResult best_render(Job& job, RenderOptions opts) {
   const int full_passes = std::min(passes, kFullPasses);
   job.progress.expect((passes + 1) * render_cost(opts, coarse.stipple.count) +
                       full_size_cost(opts, n, full_passes));
-  const RenderResult small = calibrated_renders(job, coarse, passes, "coarse", cal);
+  const RenderResult small =
+      calibrated_renders(job, coarse, passes, "coarse", cal, kCoarseInkTolerance);
   RenderOptions full = opts;
   if (pen) {
-    full.stipple.count = static_cast<int>(std::lround(small.count * reduction));
+    // The coarse count corrected for the ink error it was accepted with, by one more step.
+    const double exponent = style_info(opts.connect.style).ink_exponent;
+    const double solved = count_for_pen(small, exponent, coarse.ink.fixed_width);
+    full.stipple.count =
+        static_cast<int>(std::lround(std::clamp(solved * reduction, 1.0, kMaxPenPoints)));
     const double more = full.stipple.count - n;  // the plan counted n points
     job.progress.expect(full_size_cost(opts, more, full_passes) + more * job.final_tour_cost);
   }
