@@ -165,13 +165,20 @@ Renumbering renumber(const std::vector<Point>& points, const std::vector<int>& o
   return r;
 }
 
-// Step 3, first local search: every city dirty, the LK step with breadth kInitBreadth, until
-// no city has an improving move. Reports progress 0.1..0.2; returns the tour length.
+// The LK step with breadth kInitBreadth from the queued cities until none has an improving
+// move; tick(queued) is called as the queue drains.
+template <class Tick>
+void search_queued(detail::LinKernighan& search, Tick&& tick) {
+  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
+  search.run(tick);
+}
+
+// Step 3, first local search: every city queued, search_queued. Reports progress 0.1..0.2;
+// returns the tour length.
 double first_local_search(detail::LinKernighan& search, int n, const ProgressCallback& progress) {
   search.push_all();
-  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
   double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
-  search.run([&](std::size_t queued) {
+  search_queued(search, [&](std::size_t queued) {
     const double done = 1.0 - static_cast<double>(queued) / n;
     shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
     report_progress(progress, "tour", shown);
@@ -260,8 +267,7 @@ void kick_half(Half& half, const std::vector<Point>& points, MetricKind kind, do
   std::iota(identity.begin(), identity.end(), 0);
   detail::LinKernighan search(d, identity, c.nbr, c.k, eps, probe_limit(m));
   search.push_all();
-  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
-  search.run([&](std::size_t) {
+  search_queued(search, [&](std::size_t) {
     if (stop.load(std::memory_order_relaxed)) throw Cancelled();
   });
   half.kicks = kick_schedule(search, m, options, max_kicks, start, &stop);
@@ -359,8 +365,7 @@ std::vector<int> split_kicks(const std::vector<int>& order, const std::vector<Po
   detail::LinKernighan joined(d, join_halves(halves[0], halves[1], d, candidates, side),
                               candidates.nbr, candidates.k, eps, probe_limit(n));
   joined.push_cities(seam);
-  joined.set_search(true, kInitBreadth[0], kInitBreadth[1]);
-  joined.run([](std::size_t) {});
+  search_queued(joined, [](std::size_t) {});
   return joined.order();
 }
 
