@@ -71,8 +71,8 @@ std::string positive_integer(const std::string& text);
 void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
 // --threads for StippleOptions::threads.
 void add_threads_option(CLI::App& cmd, int& threads);
-// --tone-space into `tone_space` (empty: not given); `more` ends the help text.
-void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more = "");
+// --tone-space into `tone_space` (empty: not given); `more` follows the help text's default.
+void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more);
 
 // Flushes standard output; throws Error("stdout", ...) when what was printed did not arrive.
 void finish_stdout();

@@ -132,10 +132,9 @@ void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help
 
 void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more) {
   cmd.add_option("--tone-space", tone_space,
-                 "How pixel values become darkness: linear (default: d = 1 - the light the "
-                 "photo shows, measured 5-10x closer in lightness) or pixel (the paper's d = 1 - "
-                 "v)" +
-                     more + "; docs/colour.md");
+                 "How pixel values become darkness: linear (d = 1 - the light the photo shows, "
+                 "measured 5-10x closer in lightness) or pixel (the paper's d = 1 - v); default " +
+                     std::string(tone_space_name(kDefaultToneSpace)) + more + "; docs/colour.md");
 }
 
 void add_threads_option(CLI::App& cmd, int& threads) {

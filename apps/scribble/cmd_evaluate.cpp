@@ -242,8 +242,9 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
       "input's darkness with the same Gaussian, and reports the ink ratio, MAE, RMSE, PSNR,\n"
       "SSIM, the tone curve and the tone exponent gamma (pixel-weighted fit of r = e^b d^gamma).\n"
       "Default sigmas: 1x and 2x the mean point spacing h = sqrt(W H / n); n from --points,\n"
-      "else the drawing's distinct vertices plus dots. Darkness is taken in the tone space the\n"
-      "SVG records (scribble writes it), else --tone-space, else linear. See docs/evaluate.md.\n"
+      "else the drawing's distinct vertices plus dots. Darkness is taken in --tone-space if\n"
+      "given, else in the one the SVG records (scribble writes it), else linear. See\n"
+      "docs/evaluate.md.\n"
       "A file in colour (render --pens: inks other than black) is measured in colour: mean and\n"
       "95th-percentile Delta E (CIE76, CIEDE2000) and L* error of the blurred composite\n"
       "against the blurred photo, and each pen's ink against the photo separated into the\n"
@@ -280,7 +281,7 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
                 "INPUT is a patches chart: also measure each patch and fit gamma to them");
   cmd->add_flag("--json", args->json, "Print the report as JSON on stdout");
   add_tone_space_option(*cmd, args->tone_space,
-                        "; default: the one the SVG records, else linear; not used in colour");
+                        " when the SVG records none (it overrides one); not used in colour");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     args->eval.validate();

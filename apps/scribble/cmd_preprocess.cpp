@@ -30,8 +30,9 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand(
       "preprocess", "Apply the paper's tone pre-processing and write an 8-bit grey PNG");
   cmd->footer(
-      "Computes p = ((1 + (K-1) d) / K)^E from darkness d = 1 - v/255 and writes grey value\n"
-      "255 (1 - p), quantised with Floyd-Steinberg error diffusion (serpentine).\n\n"
+      "Computes p = ((1 + (K-1) d) / K)^E from darkness d (1 - linear(v) by default, 1 - v\n"
+      "with --tone-space pixel) and writes the grey value whose darkness is p in the same\n"
+      "tone space, quantised with Floyd-Steinberg error diffusion (serpentine).\n\n"
       "Examples:\n"
       "  scribble preprocess -o pre.png                   # built-in sample image\n"
       "  scribble preprocess photo.jpg -o pre.png --contrast 8\n"

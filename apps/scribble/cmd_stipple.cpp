@@ -66,7 +66,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
       "Lloyd iterations (default " + std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(*cmd, args->seed, "Random seed (default 1)");
   add_threads_option(*cmd, args->threads);
-  add_tone_space_option(*cmd, args->tone_space);
+  add_tone_space_option(*cmd, args->tone_space, "");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     const auto start = std::chrono::steady_clock::now();
