@@ -133,28 +133,32 @@ void print_table(const ToneReport& r, const std::string& input, const std::strin
   }
 }
 
-// The pens of a file's inks (their paint as the pen's name and colour); Error(rendering, ...)
-// for a paint that is not a colour parse_pens knows.
-std::vector<InkLayer> ink_layers(const SvgFile& file, const std::string& rendering) {
-  std::vector<InkLayer> layers;
+// The pen of each of a file's inks (its paint as the pen's name and colour); Error(rendering,
+// ...) for a paint that is not a colour parse_pens knows.
+std::vector<Pen> ink_pens(const SvgFile& file, const std::string& rendering) {
+  std::vector<Pen> pens;
   for (const SvgInk& ink : file.inks) {
-    Pen pen;
     try {
-      pen = parse_pens(ink.paint).front();
+      pens.push_back(parse_pens(ink.paint).front());
     } catch (const Error&) {
       throw Error(rendering, "colour '" + ink.paint + "' is not #rrggbb, #rgb or a colour name");
     }
-    pen.name = ink.paint;
-    layers.push_back({source_drawing(file, ink.drawing), pen});
+    pens.back().name = ink.paint;
   }
-  return layers;
+  return pens;
 }
 
-bool all_black(const std::vector<InkLayer>& layers) {
-  for (const InkLayer& l : layers) {
-    if (l.pen.colour.r > 0.0 || l.pen.colour.g > 0.0 || l.pen.colour.b > 0.0) return false;
+bool all_black(const std::vector<Pen>& pens) {
+  for (const Pen& p : pens) {
+    if (p.colour.r > 0.0 || p.colour.g > 0.0 || p.colour.b > 0.0) return false;
   }
   return true;
+}
+
+// Ink k's drawing in the source frame, moved out of `file` (the files can be large).
+Drawing take_source_drawing(SvgFile& file, std::size_t k) {
+  Drawing& d = file.inks[k].drawing;
+  return file.placement ? source_drawing(file, d) : std::move(d);
 }
 
 void print_colour(const ColourReport& r, const std::vector<InkLayer>& layers,
@@ -207,15 +211,18 @@ void print_colour(const ColourReport& r, const std::vector<InkLayer>& layers,
 
 // A colour file measured against the photo's colour: Delta E of the blurred composite, and
 // each pen's ink against what the separation of the photo into the same pens asks of it.
-void evaluate_in_colour(const std::vector<InkLayer>& layers, const Image& image,
+void evaluate_in_colour(SvgFile file, const std::vector<Pen>& pens, const Image& image,
                         const std::string& input, const std::string& rendering,
                         const EvalOptions& eval, bool json) {
-  std::vector<Pen> pens;
-  for (const InkLayer& l : layers) pens.push_back(l.pen);
   if (pens.size() > static_cast<std::size_t>(kMaxPens)) {
     throw Error(rendering, "has " + std::to_string(pens.size()) + " colours; at most " +
                                std::to_string(kMaxPens) + " pens are measured");
   }
+  std::vector<InkLayer> layers;
+  for (std::size_t k = 0; k < pens.size(); ++k) {
+    layers.push_back({take_source_drawing(file, k), pens[k]});
+  }
+  file.inks.clear();
   const Separation sep = separate(image, pens);
   std::vector<double> targets;
   for (const DensityMap& c : sep.coverage) targets.push_back(c.total());
@@ -293,21 +300,30 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
         args->tone_space.empty() ? std::nullopt : std::optional(parse_tone_space(args->tone_space));
     const Image image = load_input(args->input, global, true);  // colour, if the file is
     check_memory(global, image.width, image.height, 0.0);
-    const SvgFile inks = read_svg_inks(args->rendering);
-    const std::vector<InkLayer> layers = ink_layers(inks, args->rendering);
-    if (!all_black(layers)) {
+    SvgFile file = read_svg_inks(args->rendering);
+    const std::vector<Pen> pens = ink_pens(file, args->rendering);
+    if (!all_black(pens)) {
       if (args->eval.patches) throw Error("--patches", "measures one black pen, not colour");
-      return evaluate_in_colour(layers, image, args->input, args->rendering, args->eval,
-                                args->json);
+      return evaluate_in_colour(std::move(file), pens, image, args->input, args->rendering,
+                                args->eval, args->json);
     }
-    // One black pen: read as one drawing (one width for all of it).
-    const SvgFile file = layers.size() == 1 ? inks : read_svg_file(args->rendering);
+    // One black pen, as one drawing (black written two ways, or no ink, is read again as one
+    // pen: one width, and evaluate's own error for an empty drawing).
+    Drawing drawing;
+    if (pens.size() == 1) {
+      drawing = take_source_drawing(file, 0);
+    } else {
+      file = SvgFile{};
+      file = read_svg_file(args->rendering);
+      drawing = source_drawing(file);
+    }
+    file.inks.clear();
     const ToneSpace space = asked ? *asked : file.tone_space.value_or(kDefaultToneSpace);
     const std::string space_note =
         std::string(tone_space_name(space)) + (asked             ? " (--tone-space)"
                                                : file.tone_space ? " (recorded in the file)"
                                                                  : " (the default)");
-    const ToneReport report = evaluate(source_drawing(file), darkness(image, space), args->eval);
+    const ToneReport report = evaluate(drawing, darkness(image, space), args->eval);
     const std::string target = args->input.empty() ? "built-in sample" : args->input;
     if (args->json) {
       print_json(report, target, args->rendering, space);

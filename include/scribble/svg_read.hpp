@@ -39,7 +39,7 @@ struct SvgInk {
 };
 struct SvgFile {
   Drawing drawing;
-  std::vector<SvgInk> inks;  // read_svg_inks only
+  std::vector<SvgInk> inks;  // read_svg_inks only (`drawing` is then the frame)
   double mm_per_unit = 0.0;
   std::optional<Placement> placement;
   std::optional<ToneSpace> tone_space;
@@ -48,7 +48,8 @@ SvgFile read_svg_file(const std::string& path);
 SvgFile parse_svg_file(std::string_view text, const std::string& name);
 // A file of several pens (a colour render's layers): its drawables grouped by colour (a
 // stroke's paint, a dot's fill; unset = black), each colour with one width and one dot
-// diameter of its own, in the order first drawn, at most kMaxInks; `drawing` is the first.
+// diameter of its own, in the order first drawn, at most kMaxInks; `drawing` has the frame
+// only (width, height; no strokes or dots).
 SvgFile read_svg_inks(const std::string& path);
 SvgFile parse_svg_inks(std::string_view text, const std::string& name);
 constexpr int kMaxInks = 64;

@@ -87,7 +87,7 @@ class SvgReader {
   double mm_per_unit() const { return mm_per_unit_; }
   const std::optional<Placement>& placement() const { return placement_; }
   const std::optional<ToneSpace>& tone_space() const { return tone_space_; }
-  Drawing read() {
+  void read() {
     try {
       scan();
     } catch (const SvgSyntaxError& e) {
@@ -95,12 +95,15 @@ class SvgReader {
     }
     if (!root_seen_) fail(text_.size(), "no <svg> element");
     if (!root_closed_) fail(text_.size(), "unexpected end of file inside <svg>");
-    return pens_.empty() ? out_ : pens_.front().ink.drawing;
   }
-  // By colour: every ink's drawing, in the order first drawn (read() returns the first).
-  std::vector<SvgInk> inks() const {
+  // After read(): the frame (width, height), the drawing of one pen (moved out), or by colour
+  // every ink's drawing, in the order first drawn (moved out).
+  const Drawing& frame() const { return out_; }
+  Drawing take_drawing() { return pens_.empty() ? out_ : std::move(pens_.front().ink.drawing); }
+  std::vector<SvgInk> take_inks() {
     std::vector<SvgInk> out;
-    for (const Ink& k : pens_) out.push_back(k.ink);
+    for (Ink& k : pens_) out.push_back(std::move(k.ink));
+    pens_.clear();
     return out;
   }
 
@@ -581,11 +584,16 @@ SvgFile parse(std::string_view text, const std::string& name, bool by_colour) {
   if (text.size() > kMaxBytes) throw Error(name, "SVG larger than 64 MiB");
   SvgReader reader(text, name, by_colour);
   SvgFile file;
-  file.drawing = reader.read();
+  reader.read();
   file.mm_per_unit = reader.mm_per_unit();
   file.placement = reader.placement();
   file.tone_space = reader.tone_space();
-  if (by_colour) file.inks = reader.inks();
+  if (by_colour) {
+    file.drawing = reader.frame();
+    file.inks = reader.take_inks();
+  } else {
+    file.drawing = reader.take_drawing();
+  }
   return file;
 }
 

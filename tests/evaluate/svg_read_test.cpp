@@ -106,7 +106,8 @@ TEST(SvgRead, InksGroupTheDrawablesByColour) {
   EXPECT_EQ(f.inks[2].paint, "black");  // a dot's unset fill
   EXPECT_EQ(f.inks[2].drawing.dots.size(), 1u);
   EXPECT_DOUBLE_EQ(f.inks[2].drawing.width, 100.0);
-  EXPECT_EQ(f.drawing.lines.size(), 3u);               // the first ink
+  EXPECT_TRUE(f.drawing.lines.empty() && f.drawing.dots.empty());  // the frame only
+  EXPECT_DOUBLE_EQ(f.drawing.width, 100.0);
   EXPECT_THROW(parse_svg_file(text, "c.svg"), Error);  // one pen: widths 2 and 0.5
   std::string many = "<svg viewBox=\"0 0 9 9\">";
   for (int k = 0; k <= kMaxInks; ++k) {
