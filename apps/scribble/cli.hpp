@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "scribble/density.hpp"
 #include "scribble/image.hpp"
 #include "scribble/preprocess.hpp"
 #include "scribble/progress.hpp"
@@ -73,6 +75,8 @@ void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help
 void add_threads_option(CLI::App& cmd, int& threads);
 // --tone-space into `tone_space` (empty: not given); `more` follows the help text's default.
 void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more);
+// The tone space such a flag names; nullopt when it was not given.
+std::optional<ToneSpace> tone_space_flag(const std::string& tone_space);
 
 // Flushes standard output; throws Error("stdout", ...) when what was printed did not arrive.
 void finish_stdout();

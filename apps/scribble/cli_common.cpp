@@ -137,6 +137,11 @@ void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::st
                      std::string(tone_space_name(kDefaultToneSpace)) + more + "; docs/colour.md");
 }
 
+std::optional<ToneSpace> tone_space_flag(const std::string& tone_space) {
+  if (tone_space.empty()) return std::nullopt;
+  return parse_tone_space(tone_space);
+}
+
 void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads,
                  "Threads for stippling and tours (default 0: one per core; the output does not "

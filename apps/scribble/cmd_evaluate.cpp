@@ -296,8 +296,7 @@ Runner add_evaluate_command(CLI::App& app, const GlobalOptions& global) {
     const bool estimated_n = args->eval.sigmas.empty() && args->eval.point_count == 0;
     args->input = args->files.size() == 2 ? args->files[0] : "";
     args->rendering = args->files.back();
-    const std::optional<ToneSpace> asked =
-        args->tone_space.empty() ? std::nullopt : std::optional(parse_tone_space(args->tone_space));
+    const std::optional<ToneSpace> asked = tone_space_flag(args->tone_space);
     const Image image = load_input(args->input, global, true);  // colour, if the file is
     check_memory(global, image.width, image.height, 0.0);
     SvgFile file = read_svg_inks(args->rendering);

@@ -52,8 +52,7 @@ Runner add_preprocess_command(CLI::App& app, const GlobalOptions& global) {
     if (!cmd->parsed()) return;
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();
-    const ToneSpace space =
-        args->tone_space.empty() ? kDefaultToneSpace : parse_tone_space(args->tone_space);
+    const ToneSpace space = tone_space_flag(args->tone_space).value_or(kDefaultToneSpace);
     const Image image = load_input(args->input, global);
     check_memory(global, image.width, image.height, 0.0);
     const DensityMap pre = preprocess(darkness(image, space), args->tone);

@@ -77,8 +77,7 @@ Runner add_stipple_command(CLI::App& app, const GlobalOptions& global) {
     if (args->iterations >= 0) so.max_iterations = args->iterations;
     args->tone.contrast = parse_contrast(args->contrast);
     args->tone.validate();
-    const ToneSpace space =
-        args->tone_space.empty() ? kDefaultToneSpace : parse_tone_space(args->tone_space);
+    const ToneSpace space = tone_space_flag(args->tone_space).value_or(kDefaultToneSpace);
     // "-" writes the point format to stdout (for piping into `scribble connect`).
     const std::string ext = args->output == "-" ? "txt" : extension_of(args->output);
     if (ext != "txt" && ext != "tsp") {  // fail before any work

@@ -69,7 +69,7 @@ RenderOptions render_options(const RenderArgs& a, Format format) {
   ro.connect.tour.seed = ro.stipple.seed;
   ro.connect.tour.threads = ro.stipple.threads;
   ro.ink.compensate = !a.no_compensate;
-  if (!a.tone_space.empty()) ro.tone_space = parse_tone_space(a.tone_space);
+  ro.tone_space = tone_space_flag(a.tone_space).value_or(ro.tone_space);
   ro.plot = plot_options(a.plot, format);
   ro.validate();
   validated_write_options(a.plot);

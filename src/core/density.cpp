@@ -104,10 +104,9 @@ std::string_view tone_space_name(ToneSpace space) {
 }
 
 ToneSpace parse_tone_space(std::string_view name) {
-  const auto& kNames = kToneSpaceNames;
-  if (same_name(name, kNames[0])) return ToneSpace::kPixel;
-  if (same_name(name, kNames[1])) return ToneSpace::kLinear;
-  const std::string hint = did_you_mean(name, kNames);
+  if (same_name(name, kToneSpaceNames[0])) return ToneSpace::kPixel;
+  if (same_name(name, kToneSpaceNames[1])) return ToneSpace::kLinear;
+  const std::string hint = did_you_mean(name, kToneSpaceNames);
   throw OptionError("tone_space", "expected pixel or linear, got '" + std::string(name) + "'" +
                                       (hint.empty() ? "" : " (" + hint + ")"));
 }

@@ -32,14 +32,17 @@ constexpr double kMinInkShare = 1.0 / 2000.0;
 constexpr double kSupport = 0.03;
 constexpr int kSeedStride = 7919;
 
-// The pen's coverage as the grey image render() reads (grey = 1 - darkness).
+// Each pen's render reads its coverage as darkness in this space (coverage is linear already).
+constexpr ToneSpace kCoverageSpace = ToneSpace::kPixel;
+
+// The pen's coverage as the grey image render() reads back as that darkness.
 Image coverage_image(const DensityMap& coverage) {
   Image img;
   img.width = coverage.width();
   img.height = coverage.height();
   img.grey.resize(coverage.values().size());
   for (std::size_t i = 0; i < img.grey.size(); ++i) {
-    img.grey[i] = static_cast<float>(1.0 - coverage.values()[i]);
+    img.grey[i] = static_cast<float>(grey_of_darkness(coverage.values()[i], kCoverageSpace));
   }
   return img;
 }
@@ -121,7 +124,7 @@ ColourRenderResult render_colour(const Image& image, const ColourOptions& colour
     pr.target_ink = coverage.total();
     const double share = pr.target_ink / total;
     RenderOptions o = options;
-    o.tone_space = ToneSpace::kPixel;  // the coverage is the darkness to draw
+    o.tone_space = kCoverageSpace;  // the coverage is the darkness to draw
     o.stipple.count = static_cast<int>(std::lround(options.stipple.count * share));
     if (pr.pen.width_mm > 0.0) o.plot.pen_width_mm = pr.pen.width_mm;
     const bool pen = o.plot.pen_width_mm > 0.0;
