@@ -39,6 +39,9 @@ struct RasterOptions {
   // Tile side in samples (rounded down to whole output pixels, at least one). Each tile strokes
   // only what can reach it; results do not depend on it beyond anti-aliasing noise.
   int tile = 512;
+  // Threads drawing bands of tiles at once (0 = one per core); the coverage does not depend
+  // on it.
+  int threads = 0;
   ProgressCallback progress;  // optional, stage "raster"; returning false cancels
 };
 

@@ -32,6 +32,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -44,6 +45,7 @@
 #include <string>
 #include <utility>
 
+#include "core/parallel.hpp"
 #include "output/raster_geometry.hpp"
 #include "scribble/error.hpp"
 
@@ -171,8 +173,9 @@ using Items = std::vector<std::uint32_t>;
 // Draws the segments and dots that reach a tile, cutting it while they are too many.
 class Renderer {
  public:
+  // `work` is charged by every renderer of one raster (one per thread), up to `budget`.
   Renderer(const Segments& segs, const std::vector<Point>& dots, double k, double line_r,
-           double dot_r, int s, double budget, Coverage& out)
+           double dot_r, int s, double budget, std::atomic<double>& work, Coverage& out)
       : segs_(segs),
         dots_(dots),
         k_(k),
@@ -180,6 +183,7 @@ class Renderer {
         dot_r_(dot_r),
         s_(s),
         budget_(budget),
+        work_(work),
         out_(out),
         line_call_(call_size(line_r)),
         dot_call_(call_size(dot_r)) {}
@@ -307,8 +311,7 @@ class Renderer {
   }
 
   void charge(double work) {
-    work_ += work;
-    if (work_ > budget_) {
+    if (work_.fetch_add(work, std::memory_order_relaxed) + work > budget_) {
       throw Error("raster", "the drawing is too heavy to rasterise: over " + num(budget_) +
                                 " units of work (long lines crossing over and over; fewer " +
                                 "or shorter lines, a wider pen, or a smaller target)");
@@ -388,10 +391,10 @@ class Renderer {
   double k_, line_r_, dot_r_;
   int s_;
   double budget_;
+  std::atomic<double>& work_;
   Coverage& out_;
   std::size_t line_call_, dot_call_;
   std::size_t line_ = 0;  // line of the last segment looked up
-  double work_ = 0.0;
 };
 
 // Pen radius in samples, 0 when nothing is drawn.
@@ -467,46 +470,74 @@ Coverage rasterize_regions(const Drawing& drawing, const RasterOptions& options)
     }
   };
 
-  // Calls f(band, region, band_lines, band_dots) for every tile, band by band.
+  // Bands of tiles are drawn on all threads at once (rows of `out` are a band's own), each
+  // thread with its own Renderer, taking the next band as it finishes one. Nothing a tile
+  // writes depends on the thread that drew it.
   const int bands = (height + tile - 1) / tile;
-  Items band_lines, band_dots;
-  const auto each_tile = [&](auto&& f) {
-    for (int band = 0; band < bands; ++band) {
-      const int y0 = band * tile, rows = std::min(tile, height - y0);
-      if (line_r > 0.0) {
-        select_band(each_segment, line_r + kMargin, width, y0, y0 + rows, band_lines);
+  const int threads = detail::thread_count(options.threads, static_cast<std::size_t>(bands));
+  // Calls f(renderer, band, region, band_lines, band_dots) for every tile, each band on one
+  // thread; with `report`, progress is reported (and cancels) on the calling thread.
+  const auto each_tile = [&](double budget, bool report, auto&& f) {
+    std::atomic<double> work{0.0};
+    std::atomic<int> next{0}, done{0};
+    std::atomic<bool> failed{false};
+    detail::parallel_chunks(threads, threads, [&](int thread, std::size_t, std::size_t) {
+      Renderer renderer(segs, drawing.dots, k, line_r, dot_r, s, budget, work, out);
+      Items band_lines, band_dots;
+      try {
+        for (int band = next++; band < bands && !failed; band = next++) {
+          const int y0 = band * tile, rows = std::min(tile, height - y0);
+          if (line_r > 0.0) {
+            select_band(each_segment, line_r + kMargin, width, y0, y0 + rows, band_lines);
+          }
+          if (dot_r > 0.0) {
+            select_band(each_dot, dot_r + kMargin, width, y0, y0 + rows, band_dots);
+          }
+          for (int x0 = 0; x0 < width; x0 += tile) {
+            f(renderer, band, Region{x0, y0, std::min(tile, width - x0), rows}, band_lines,
+              band_dots);
+          }
+          ++done;
+          if (report && thread == 0) {
+            report_progress(options.progress, "raster",
+                            static_cast<double>(done) / static_cast<double>(bands));
+          }
+        }
+      } catch (...) {
+        failed = true;  // the other threads stop at their next band
+        throw;
       }
-      if (dot_r > 0.0) select_band(each_dot, dot_r + kMargin, width, y0, y0 + rows, band_dots);
-      for (int x0 = 0; x0 < width; x0 += tile) {
-        f(band, Region{x0, y0, std::min(tile, width - x0), rows}, band_lines, band_dots);
-      }
-    }
+    });
   };
-  Renderer renderer(segs, drawing.dots, k, line_r, dot_r, s, kRunSlack * options.max_work, out);
+  // The prediction, summed per band and then in band order (the same for any thread count).
+  std::vector<double> band_work(static_cast<std::size_t>(bands), 0.0);
+  each_tile(INFINITY, false,
+            [&](Renderer& renderer, int band, const Region& region, const Items& lines,
+                const Items& dots) {
+              band_work[static_cast<std::size_t>(band)] += renderer.predict(region, lines, dots);
+            });
   double predicted = 0.0;
-  each_tile([&](int, const Region& region, const Items& lines, const Items& dots) {
-    predicted += renderer.predict(region, lines, dots);
-  });
+  for (const double b : band_work) predicted += b;
   if (predicted > options.max_work) {
     throw Error("raster", "the drawing is too heavy to rasterise: about " + num(predicted) +
                               " units of work, over the budget of " + num(options.max_work) +
                               " (long lines crossing over and over; fewer or shorter lines, a " +
                               "wider pen, or a smaller target)");
   }
-  const int cols = (width + tile - 1) / tile;
-  each_tile([&](int band, const Region& region, const Items& lines, const Items& dots) {
-    const int col = region.x0 / tile;
-    report_progress(options.progress, "raster",
-                    (static_cast<double>(band) * cols + col) / (static_cast<double>(bands) * cols));
-    // Room for Cairo, and for the band's tile and region lists (a few levels): before the
-    // first band, and before every heavy one (where our lists grow). Not before every light
-    // band: a 64 MB malloc a band costs seconds on a tall, thin image (minutes under ASan).
-    const std::size_t pieces = lines.size() + dots.size();
-    if (col == 0 && (band == 0 || pieces > kMaxPieces)) {
-      ensure_headroom(16 * sizeof(std::uint32_t) * pieces);
-    }
-    renderer.render(region, lines, dots);
-  });
+  report_progress(options.progress, "raster", 0.0);
+  each_tile(kRunSlack * options.max_work, true,
+            [&](Renderer& renderer, int band, const Region& region, const Items& lines,
+                const Items& dots) {
+              // Room for Cairo, and for the band's tile and region lists (a few levels): before the
+              // first band, and before every heavy one (where our lists grow). Not before every
+              // light band: a 64 MB malloc a band costs seconds on a tall, thin image (minutes
+              // under ASan).
+              const std::size_t pieces = lines.size() + dots.size();
+              if (region.x0 == 0 && (band == 0 || pieces > kMaxPieces)) {
+                ensure_headroom(16 * sizeof(std::uint32_t) * pieces);
+              }
+              renderer.render(region, lines, dots);
+            });
   report_progress(options.progress, "raster", 1.0);
   return out;
 }

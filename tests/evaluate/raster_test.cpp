@@ -72,6 +72,27 @@ TEST(RasterTiles, TilingGivesTheCoverageOfOneRegion) {
   }
 }
 
+// Bands of tiles drawn on several threads give the same coverage as on one, sample for sample
+// (each band's rows are its own), and the work budget still holds across them.
+TEST(RasterTiles, ThreadsDoNotChangeTheCoverage) {
+  const Drawing d = random_drawing(96, 64, 11);
+  RasterOptions one;
+  one.tile = 16;
+  one.threads = 1;
+  const Coverage ref = rasterize(d, one);
+  for (int threads : {2, 3, 8}) {
+    RasterOptions o = one;
+    o.threads = threads;
+    const Coverage c = rasterize(d, o);
+    ASSERT_EQ(c.ink.size(), ref.ink.size());
+    EXPECT_EQ(c.ink, ref.ink) << threads << " threads";
+  }
+  RasterOptions tight = one;
+  tight.threads = 2;
+  tight.max_work = 1.0;
+  EXPECT_THROW(rasterize(d, tight), Error);
+}
+
 // 64 x 64 short disjoint strokes, far more than one Cairo call holds, so regions are cut,
 // and a polyline across many small tiles: the ink does not depend on the cuts and is the
 // strokes' area (less a little at the caps, which Cairo draws as polygons within 0.1 sample).
