@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
+
 namespace scribble::detail {
 
 struct Multigrid::Level {
@@ -35,6 +37,9 @@ constexpr double kSmootherDamping = 2.0 / 3.0;
 constexpr int kSmootherSweeps = 1;
 constexpr int kCoarsestSize = 500;
 constexpr int kMaxLevels = 25;
+// Rows per thread below which a product stays on one thread (starting a thread costs about
+// what 20,000 rows of a Laplacian do).
+constexpr std::size_t kRowsPerThread = 20000;
 
 Eigen::VectorXd inverse_diagonal(const Eigen::SparseMatrix<double>& a) {
   Eigen::VectorXd d = a.diagonal();
@@ -132,7 +137,27 @@ Eigen::SparseMatrix<double> galerkin(const Eigen::SparseMatrix<double>& a,
 
 }  // namespace
 
-Multigrid::Multigrid(const Eigen::SparseMatrix<double>& a) {
+void multiply_symmetric(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x,
+                        Eigen::VectorXd& y, int threads) {
+  const std::size_t n = static_cast<std::size_t>(a.cols());
+  y.resize(a.rows());
+  const int chunks = std::clamp(static_cast<int>(n / kRowsPerThread), 1, std::max(1, threads));
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
+  const int* nnz = a.innerNonZeroPtr();  // null when compressed
+  parallel_chunks(n, chunks, [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t j = begin; j < end; ++j) {
+      const int k0 = outer[j], k1 = nnz != nullptr ? k0 + nnz[j] : outer[j + 1];
+      double sum = 0.0;
+      for (int k = k0; k < k1; ++k) sum += value[k] * x[inner[k]];
+      y[static_cast<Eigen::Index>(j)] = sum;
+    }
+  });
+}
+
+Multigrid::Multigrid(const Eigen::SparseMatrix<double>& a, int threads)
+    : threads_(std::max(1, threads)) {
   levels_.push_back({&a, {}, inverse_diagonal(a), {}, 0});
   while (levels_.back().a().rows() > kCoarsestSize &&
          static_cast<int>(levels_.size()) < kMaxLevels) {
@@ -165,16 +190,20 @@ Eigen::VectorXd Multigrid::cycle(std::size_t l, const Eigen::VectorXd& b) const 
   if (l + 1 == levels_.size()) return coarsest_->llt.solve(b);
   const Level& level = levels_[l];
   Eigen::VectorXd x = kSmootherDamping * level.inv_diag.cwiseProduct(b);
+  Eigen::VectorXd ax;
   for (int s = 1; s < kSmootherSweeps; ++s) {
-    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a() * x);
+    multiply_symmetric(level.a(), x, ax, threads_);
+    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - ax);
   }
-  const Eigen::VectorXd residual = b - level.a() * x;
+  multiply_symmetric(level.a(), x, ax, threads_);
+  const Eigen::VectorXd residual = b - ax;
   Eigen::VectorXd restricted = Eigen::VectorXd::Zero(level.coarse_size);
   for (int i = 0; i < residual.size(); ++i) restricted[level.aggregate[i]] += residual[i];
   const Eigen::VectorXd coarse = cycle(l + 1, restricted);
   for (int i = 0; i < x.size(); ++i) x[i] += coarse[level.aggregate[i]];
   for (int s = 0; s < kSmootherSweeps; ++s) {
-    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - level.a() * x);
+    multiply_symmetric(level.a(), x, ax, threads_);
+    x += kSmootherDamping * level.inv_diag.cwiseProduct(b - ax);
   }
   return x;
 }
@@ -193,8 +222,9 @@ PcgResult solve_pcg(const Eigen::SparseMatrix<double>& a, const Multigrid& multi
   Eigen::VectorXd z = multigrid.cycle(r);
   Eigen::VectorXd p = z;
   double rz = r.dot(z);
+  Eigen::VectorXd ap;
   while (out.iterations < max_iterations) {
-    const Eigen::VectorXd ap = a * p;
+    multiply_symmetric(a, p, ap, multigrid.threads());
     const double pap = p.dot(ap);
     if (!(pap > 0.0) || !(rz > 0.0)) break;
     const double alpha = rz / pap;

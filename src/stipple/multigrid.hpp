@@ -16,18 +16,22 @@ namespace scribble::detail {
 // which at 10^6 points would be ~100-250 MB): `a` must outlive the hierarchy.
 class Multigrid {
  public:
-  explicit Multigrid(const Eigen::SparseMatrix<double>& a);
+  // `threads` (>= 1) share each product with a large level's matrix; the result does not
+  // depend on it.
+  explicit Multigrid(const Eigen::SparseMatrix<double>& a, int threads = 1);
   ~Multigrid();
 
   // One symmetric V-cycle for A x = b from x = 0 (a symmetric positive definite operator).
   Eigen::VectorXd cycle(const Eigen::VectorXd& b) const;
   int levels() const;
+  int threads() const { return threads_; }
 
  private:
   struct Level;
   std::vector<Level> levels_;
   struct Coarsest;
   std::unique_ptr<Coarsest> coarsest_;
+  int threads_ = 1;
   Eigen::VectorXd cycle(std::size_t level, const Eigen::VectorXd& b) const;
 };
 
@@ -38,7 +42,14 @@ struct PcgResult {
 };
 
 // Solves A x = b (b summing to ~0 on each component) to |b - A x| <= tolerance |b|, from x = 0,
-// by CG preconditioned with `multigrid` of A. Deterministic: no threads, fixed order.
+// by CG preconditioned with `multigrid` of A, on its threads. Deterministic for any thread
+// count: every sum is taken in the same order.
+// y = A x for a symmetric A (both triangles stored): row i is column i, so each y_i is one
+// column's dot product with x, in the column's order; rows are split across `threads` when
+// there are enough of them.
+void multiply_symmetric(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& x,
+                        Eigen::VectorXd& y, int threads);
+
 PcgResult solve_pcg(const Eigen::SparseMatrix<double>& a, const Multigrid& multigrid,
                     const Eigen::VectorXd& b, double tolerance, int max_iterations,
                     Eigen::VectorXd& x);

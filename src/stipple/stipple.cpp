@@ -130,7 +130,8 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
   solve(kStartTolerance, kStartCgTolerance, kLloydNewtonSteps);
   std::vector<double> delta, trial(sites.size());
   while (result.iterations < o.max_iterations) {
-    const bool stepped = detail::weight_newton_step(eval, target, kLloydCgTolerance, delta);
+    const bool stepped =
+        detail::weight_newton_step(eval, target, kLloydCgTolerance, integ.threads(), delta);
     const double moved = lloyd_move(eval, sites);
     ++result.iterations;
     for (std::size_t i = 0; i < sites.size(); ++i) {

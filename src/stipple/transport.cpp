@@ -42,10 +42,10 @@ double min_mass(const CellEvaluation& eval) {
 // enough: the line search guards it); if CG stalls, sparse LDL^T with one unknown pinned. A
 // holds both triangles.
 bool solve_laplacian(Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, double cg_tolerance,
-                     Eigen::VectorXd& x) {
+                     int threads, Eigen::VectorXd& x) {
   const int n = static_cast<int>(a.rows());
   {
-    const Multigrid multigrid(a);
+    const Multigrid multigrid(a, threads);
     if (solve_pcg(a, multigrid, b, cg_tolerance, kMaxPcgIterations, x).converged) return true;
   }
   int pin = 0;
@@ -62,7 +62,7 @@ bool solve_laplacian(Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, d
 
 // Newton direction: solves L delta = target - m with L the coupling Laplacian, delta pinned to 0
 // at the site with the largest diagonal. Returns false if the factorisation fails.
-bool newton_direction(const CellEvaluation& eval, double target, double cg_tolerance,
+bool newton_direction(const CellEvaluation& eval, double target, double cg_tolerance, int threads,
                       Eigen::VectorXd& delta) {
   const int n = static_cast<int>(eval.cells.size());
   std::vector<double> diag(eval.cells.size(), 0.0);
@@ -85,15 +85,15 @@ bool newton_direction(const CellEvaluation& eval, double target, double cg_toler
   std::vector<Eigen::Triplet<double>>().swap(triplets);  // not needed while solving
   Eigen::VectorXd rhs(n);
   for (int i = 0; i < n; ++i) rhs[i] = target - eval.cells[i].mass;
-  return solve_laplacian(hessian, rhs, cg_tolerance, delta);
+  return solve_laplacian(hessian, rhs, cg_tolerance, threads, delta);
 }
 
 }  // namespace
 
-bool weight_newton_step(const CellEvaluation& eval, double target, double cg_tolerance,
+bool weight_newton_step(const CellEvaluation& eval, double target, double cg_tolerance, int threads,
                         std::vector<double>& delta) {
   Eigen::VectorXd d;
-  if (!newton_direction(eval, target, cg_tolerance, d)) return false;
+  if (!newton_direction(eval, target, cg_tolerance, threads, d)) return false;
   delta.assign(d.data(), d.data() + d.size());
   return true;
 }
@@ -152,7 +152,7 @@ WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Po
   while (out.max_error > tolerance && out.steps < max_steps) {
     if (poll) poll();
     // Inexact Newton: the linear solve only needs to be a little better than the target.
-    if (!newton_direction(eval, target, cg_tolerance, delta)) break;
+    if (!newton_direction(eval, target, cg_tolerance, integrator.threads(), delta)) break;
     const bool accepted = damped_step(eval, target, keep, 1e-6, trial_eval, out, [&](double alpha) {
       for (std::size_t i = 0; i < n; ++i) trial[i] = weights[i] + alpha * delta[i];
       evaluate_cells(integrator, sites, trial, true, trial_eval);
@@ -211,7 +211,9 @@ WeightSolve balance_voronoi(const CellIntegrator& integrator, std::vector<Point>
       Eigen::SparseMatrix<double> normal = jac * Eigen::SparseMatrix<double>(jac.transpose());
       Eigen::VectorXd rhs(n), y;
       for (int i = 0; i < n; ++i) rhs[i] = target - eval.cells[i].mass;
-      if (!solve_laplacian(normal, rhs, std::min(1e-2, 0.1 * tolerance), y)) break;
+      if (!solve_laplacian(normal, rhs, std::min(1e-2, 0.1 * tolerance), integrator.threads(), y)) {
+        break;
+      }
       step = jac.transpose() * y;
     }
     jac = Eigen::SparseMatrix<double>();

@@ -32,8 +32,9 @@ WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Po
 
 // One undamped Newton step for the weights at `eval` (which must have couplings):
 // weights + delta would give every cell `target` to first order. Returns false if the linear
-// solve fails. `cg_tolerance`: relative residual of the inexact solve.
-bool weight_newton_step(const CellEvaluation& eval, double target, double cg_tolerance,
+// solve fails. `cg_tolerance`: relative residual of the inexact solve, on `threads` (the
+// result does not depend on them).
+bool weight_newton_step(const CellEvaluation& eval, double target, double cg_tolerance, int threads,
                         std::vector<double>& delta);
 
 // Max_i |m_i - target| / target and min_i m_i of an evaluation.

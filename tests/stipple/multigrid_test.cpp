@@ -81,6 +81,25 @@ TEST(Multigrid, ConvergesInFewIterationsAtEverySize) {
   }
 }
 
+// The products of large levels are split across threads; each row's sum keeps its order, so
+// the solve is bit-identical for any thread count (3 splits unevenly), and a product is A x.
+TEST(Multigrid, TheSolveDoesNotDependOnTheThreadCount) {
+  const Eigen::SparseMatrix<double> a = grid_laplacian(250, false, 0);  // 62,500 rows
+  const Eigen::VectorXd b = consistent_rhs(250, false, 0);
+  Eigen::VectorXd y;
+  multiply_symmetric(a, b, y, 2);
+  EXPECT_LE((y - a * b).norm(), 1e-12 * (a * b).norm());
+  Eigen::VectorXd one;
+  const PcgResult r1 = solve_pcg(a, Multigrid(a, 1), b, 1e-6, 500, one);
+  ASSERT_TRUE(r1.converged);
+  for (int threads : {2, 3}) {
+    Eigen::VectorXd many;
+    const PcgResult r = solve_pcg(a, Multigrid(a, threads), b, 1e-6, 500, many);
+    EXPECT_EQ(r.iterations, r1.iterations) << threads << " threads";
+    EXPECT_TRUE(many == one) << threads << " threads";
+  }
+}
+
 TEST(Multigrid, HandlesDisconnectedPartsAndIsolatedNodes) {
   const Eigen::SparseMatrix<double> a = grid_laplacian(40, true, 3);
   const Eigen::VectorXd b = consistent_rhs(40, true, 3);

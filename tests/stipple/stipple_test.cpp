@@ -69,8 +69,9 @@ TEST(Stipple, ExactCountInsideAndDeterministic) {
   }
 }
 
-// The cell integrals run on several threads; every cell's sums and the merge order stay the
-// same, so the points are bit-identical for any thread count (3 and 7 split unevenly).
+// The cell integrals (and the Newton solves' products, from 20,000 points: multigrid_test) run
+// on several threads; every cell's sums and the merge order stay the same, so the points are
+// bit-identical for any thread count (3 and 7 split unevenly).
 TEST(Stipple, ThePointsDoNotDependOnTheThreadCount) {
   const DensityMap d = test::density_of(test::ramp_image(96, 80, 0.05, 0.9));
   auto o = options(4000, StippleMethod::kCccvt);
