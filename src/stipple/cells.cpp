@@ -93,14 +93,23 @@ void clip_cell(int i, const std::vector<Point>& sites, const std::vector<double>
     labels.clear();
     return;
   }
+  const auto first = adjacency.neighbors.begin() + adjacency.offsets[i];
+  clip_cell(i, sites, weights,
+            std::span<const int>(first, first + (adjacency.offsets[i + 1] - adjacency.offsets[i])),
+            width, height, polygon, labels, scratch);
+}
+
+void clip_cell(int i, const std::vector<Point>& sites, const std::vector<double>& weights,
+               std::span<const int> neighbours, double width, double height,
+               std::vector<Point>& polygon, std::vector<int>& labels, ClipScratch& scratch) {
   polygon.assign({{0.0, 0.0}, {width, 0.0}, {width, height}, {0.0, height}});
   labels.assign(4, -1);
   std::vector<Point>& out_poly = scratch.polygon;
   std::vector<int>& out_labels = scratch.labels;
   std::vector<double>& value = scratch.value;
   const Point xi = sites[i];
-  for (int k = adjacency.offsets[i]; k < adjacency.offsets[i + 1] && !polygon.empty(); ++k) {
-    const int j = adjacency.neighbors[k];
+  for (std::size_t k = 0; k < neighbours.size() && !polygon.empty(); ++k) {
+    const int j = neighbours[k];
     const double dx = sites[j].x - xi.x, dy = sites[j].y - xi.y;
     // Power half-plane of i against j, relative to x_i: 2 p.d <= |d|^2 + w_i - w_j.
     const double c = dx * dx + dy * dy + weights[i] - weights[j];
@@ -191,7 +200,8 @@ void evaluate_range(const CellIntegrator& integrator, const std::vector<Point>& 
 
 void evaluate_cells(const CellIntegrator& integrator, const std::vector<Point>& sites,
                     const std::vector<double>& weights, bool couplings, CellEvaluation& out) {
-  out.adjacency = power_neighbors(sites, weights);
+  out.adjacency = power_neighbors(sites, weights, integrator.width(), integrator.height(),
+                                  integrator.threads());
   out.cells.assign(sites.size(), CellSums{});
   out.couplings.clear();
   // Every cell's own sums are independent of the others; the transfers and couplings are

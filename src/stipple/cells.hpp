@@ -1,6 +1,7 @@
 // Power cells clipped to the image, and exact integrals of a pixel-constant density over them.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "scribble/density.hpp"
@@ -85,6 +86,10 @@ struct ClipScratch {
 void clip_cell(int i, const std::vector<Point>& sites, const std::vector<double>& weights,
                const Adjacency& adjacency, double width, double height, std::vector<Point>& polygon,
                std::vector<int>& labels, ClipScratch& scratch);
+// The same against the given neighbours of a visible site i.
+void clip_cell(int i, const std::vector<Point>& sites, const std::vector<double>& weights,
+               std::span<const int> neighbours, double width, double height,
+               std::vector<Point>& polygon, std::vector<int>& labels, ClipScratch& scratch);
 
 // Power cells of all sites with their sums (and couplings when `couplings`).
 // Every site must lie in the image rectangle.

@@ -18,7 +18,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <unordered_map>
 #include <utility>
+
+#include "core/parallel.hpp"
+#include "stipple/cells.hpp"
 
 namespace scribble::detail {
 namespace {
@@ -99,14 +104,16 @@ int exact_power_side(const WeightedSite& p, const WeightedSite& q, const Weighte
       cgal_point(p), cgal_point(q), cgal_point(r), cgal_point(t)));
 }
 
-Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights) {
-  const int n = static_cast<int>(sites.size());
-  // Sites come in a spatially coherent order (the sampler walks a Hilbert curve and Lloyd
-  // moves are small), so inserting them in order with the previous vertex as the hint is as
-  // fast as CGAL's own spatial sort, and does not depend on CGAL's process-wide random state.
-  Regular rt;
+namespace {
+
+// The regular triangulation of sites[ids[k]] (in that order: sites come spatially coherent --
+// the sampler walks a Hilbert curve and Lloyd moves are small -- so inserting them in order
+// with the previous vertex as the hint is as fast as CGAL's own spatial sort, and does not
+// depend on CGAL's process-wide random state); vertex info = the site's index.
+void triangulate(const std::vector<Point>& sites, const std::vector<double>& weights,
+                 const std::vector<int>& ids, Regular& rt) {
   Regular::Face_handle hint;
-  for (int i = 0; i < n; ++i) {
+  for (const int i : ids) {
     const auto v =
         rt.insert(WeightedPoint(Traits::Point_2(sites[i].x, sites[i].y), weights[i]), hint);
     if (v != Regular::Vertex_handle()) {
@@ -114,35 +121,258 @@ Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<dou
       hint = v->face();
     }
   }
+}
 
+// Sorted lists (the cells' rounding does not depend on how CGAL stores the triangulation) from
+// (site, neighbour) pairs.
+Adjacency from_pairs(int n, std::vector<std::pair<int, int>>& pairs, std::vector<char> visible) {
   Adjacency adj;
   adj.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  adj.visible.assign(sites.size(), 0);
-  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) {
-    adj.visible[v->info()] = 1;
+  for (const auto& [a, b] : pairs) ++adj.offsets[a + 1];
+  for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
+  adj.neighbors.resize(static_cast<std::size_t>(adj.offsets[n]));
+  std::vector<int> fill(adj.offsets.begin(), adj.offsets.end() - 1);
+  for (const auto& [a, b] : pairs) adj.neighbors[fill[a]++] = b;
+  std::vector<std::pair<int, int>>().swap(pairs);
+  // Sorted and without repeats (two halves may list a pair twice), compacted in place.
+  int kept = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto first = adj.neighbors.begin() + adj.offsets[i];
+    const auto last = adj.neighbors.begin() + adj.offsets[i + 1];
+    std::sort(first, last);
+    const int start = kept;
+    for (auto it = first; it != last; ++it) {
+      if (it == first || *it != *(it - 1)) adj.neighbors[kept++] = *it;
+    }
+    adj.offsets[i] = start;
   }
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(3 * static_cast<std::size_t>(rt.number_of_vertices()));
+  adj.offsets[n] = kept;
+  adj.neighbors.resize(static_cast<std::size_t>(kept));
+  adj.visible = std::move(visible);
+  return adj;
+}
+
+Adjacency whole_triangulation(const std::vector<Point>& sites, const std::vector<double>& weights) {
+  const int n = static_cast<int>(sites.size());
+  std::vector<int> ids(sites.size());
+  for (int i = 0; i < n; ++i) ids[i] = i;
+  Regular rt;
+  triangulate(sites, weights, ids, rt);
+  std::vector<char> visible(sites.size(), 0);
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) {
+    visible[v->info()] = 1;
+  }
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(6 * static_cast<std::size_t>(rt.number_of_vertices()));
   for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
     const auto f = e->first;
     const int a = f->vertex(Regular::cw(e->second))->info();
     const int b = f->vertex(Regular::ccw(e->second))->info();
-    edges.emplace_back(a, b);
-    ++adj.offsets[a + 1];
-    ++adj.offsets[b + 1];
+    pairs.emplace_back(a, b);
+    pairs.emplace_back(b, a);
   }
-  for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
-  adj.neighbors.resize(static_cast<std::size_t>(adj.offsets[n]));
-  std::vector<int> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-  for (const auto& [a, b] : edges) {
-    adj.neighbors[fill[a]++] = b;
-    adj.neighbors[fill[b]++] = a;
+  return from_pairs(n, pairs, std::move(visible));
+}
+
+// ---- Two halves at once ---------------------------------------------------------------------
+// From kSplitSites sites the triangulation is built as two halves, on two threads: the sites
+// split at the median x (ties by index), each half triangulated with the other half's sites
+// within kBand spacings of the cut as ghosts. What the cells need is each site's power cell
+// inside the frame. A site's cell in its half contains its true cell; they are equal inside
+// the frame when no site the half lacks has lower power anywhere in the half's cell there:
+// checked at the orthogonal circles of its faces (the cell's corners) against a bound from the
+// cut, and where that does not decide (a corner near the cut, a cell open to the outside), at
+// the corners of the cell clipped to the frame, against the missing sites themselves. The
+// lists are then the union of both halves' (an extra neighbour's bisector does not cut the
+// true cell). When a check fails the whole set is triangulated at once, so the cells never
+// depend on the split, and the split never on the thread count.
+constexpr std::size_t kSplitSites = 50000;
+constexpr double kBand = 4.0;        // ghost band, in mean site spacings
+constexpr double kScanFactor = 4.0;  // site-by-site checks allowed, per site of the half
+constexpr double kSlack = 1e-9;      // relative margin of the checks (the rest is degenerate)
+
+struct FarSide {
+  std::vector<WeightedSite> sites;  // the sites a half lacks, nearest the cut first
+  double edge = 0.0;                // x of the band's far edge
+  double sign = 1.0;                // +1: the far side lies at x >= edge, -1: at x <= edge
+  double max_weight = -INFINITY;
+};
+
+// Whether every far site q has power |p - q|^2 - w_q above `power` at p, by the bound from the
+// band's edge alone (nothing is scanned).
+bool beyond_reach(const FarSide& far, Point p, double power) {
+  const double t = power + far.max_weight;  // |p - q|^2 must exceed power + w_q <= t
+  if (!(t >= 0.0)) return std::isfinite(t) || far.sites.empty();
+  const double gap = far.sign * (far.edge - p.x);
+  return gap > 0.0 && gap * gap > t * (1.0 + kSlack) + 1e-300;
+}
+
+// The same, site by site where the bound does not decide; `budget` caps the sites looked at.
+bool lowest_power(const FarSide& far, Point p, double power, double& budget) {
+  if (beyond_reach(far, p, power)) return true;
+  const double reach = std::sqrt(power + far.max_weight) * (1.0 + kSlack);
+  for (const WeightedSite& q : far.sites) {
+    if (far.sign * (q.at.x - p.x) > reach) break;
+    if (--budget < 0.0) return false;
+    const double dx = q.at.x - p.x, dy = q.at.y - p.y;
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 - q.weight - power > kSlack * (d2 + std::abs(q.weight) + std::abs(power)))) {
+      return false;
+    }
   }
-  // Sorted lists: the cells' rounding does not depend on how CGAL stores the triangulation.
+  return true;
+}
+
+// Orthogonal circle of three weighted sites: the centre c with equal power r2 to all three.
+// False when they are (nearly) collinear.
+bool orthogonal_circle(const WeightedPoint& p, const WeightedPoint& q, const WeightedPoint& r,
+                       Point& c, double& r2) {
+  const double bx = q.x() - p.x(), by = q.y() - p.y(), cx = r.x() - p.x(), cy = r.y() - p.y();
+  const double bb = bx * bx + by * by - q.weight() + p.weight();
+  const double cc = cx * cx + cy * cy - r.weight() + p.weight();
+  const double det = 2.0 * (bx * cy - by * cx);
+  if (!(std::abs(det) > 1e-12 * (bx * bx + by * by + cx * cx + cy * cy))) return false;
+  const double ux = (cy * bb - by * cc) / det, uy = (bx * cc - cx * bb) / det;
+  c = {p.x() + ux, p.y() + uy};
+  r2 = ux * ux + uy * uy - p.weight();
+  return std::isfinite(r2);
+}
+
+struct Half {
+  int side = 0;          // owns the sites i with side_of[i] == side
+  std::vector<int> ids;  // its sites and ghosts, ascending
+  FarSide far;
+  std::vector<std::pair<int, int>> pairs;  // (site, neighbour), both ways
+  bool ok = false;
+};
+
+// One half: the neighbour pairs of the sites it owns, or false when a cell could not be shown
+// to be the whole triangulation's inside the frame.
+bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weights, double width,
+                double height, const std::vector<char>& side_of, Half& half,
+                std::vector<char>& visible) {
+  Regular rt;
+  triangulate(sites, weights, half.ids, rt);
+  if (rt.dimension() < 2) return false;
+  const auto owned = [&](Regular::Vertex_handle v) {
+    return !rt.is_infinite(v) && side_of[v->info()] == half.side;
+  };
+  // Sites with a cell corner the bound from the band does not clear, or a cell open outward.
+  std::vector<int> undecided;
+  for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f) {
+    Point c;
+    double r2;
+    if (!rt.is_infinite(f) &&
+        orthogonal_circle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), c,
+                          r2) &&
+        beyond_reach(half.far, c, r2)) {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (owned(f->vertex(k))) undecided.push_back(f->vertex(k)->info());
+    }
+  }
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) {
+    if (owned(v)) visible[v->info()] = 1;
+  }
+  half.pairs.reserve(6 * half.ids.size());
+  for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
+    const auto a = e->first->vertex(Regular::cw(e->second));
+    const auto b = e->first->vertex(Regular::ccw(e->second));
+    if (owned(a) || owned(b)) {
+      half.pairs.emplace_back(a->info(), b->info());
+      half.pairs.emplace_back(b->info(), a->info());
+    }
+  }
+  std::sort(undecided.begin(), undecided.end());
+  undecided.erase(std::unique(undecided.begin(), undecided.end()), undecided.end());
+  std::unordered_map<int, Regular::Vertex_handle> vertex;
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end() && !undecided.empty();
+       ++v) {
+    if (std::binary_search(undecided.begin(), undecided.end(), v->info())) vertex[v->info()] = v;
+  }
+  double budget = kScanFactor * static_cast<double>(half.ids.size());
+  std::vector<int> star;
+  std::vector<Point> polygon;
+  std::vector<int> labels;
+  ClipScratch scratch;
+  for (const int i : undecided) {
+    star.clear();
+    auto e = rt.incident_vertices(vertex.at(i));
+    const auto e0 = e;
+    do {
+      if (!rt.is_infinite(e)) star.push_back(e->info());
+    } while (++e != e0);
+    std::sort(star.begin(), star.end());
+    clip_cell(i, sites, weights, star, width, height, polygon, labels, scratch);
+    for (const Point& p : polygon) {
+      const double dx = p.x - sites[i].x, dy = p.y - sites[i].y;
+      if (!lowest_power(half.far, p, dx * dx + dy * dy - weights[i], budget)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
+                                               const std::vector<double>& weights, double width,
+                                               double height, int threads) {
+  const int n = static_cast<int>(sites.size());
+  std::vector<int> by_x(sites.size());
+  for (int i = 0; i < n; ++i) by_x[i] = i;
+  std::nth_element(by_x.begin(), by_x.begin() + n / 2, by_x.end(), [&](int a, int b) {
+    return sites[a].x < sites[b].x || (sites[a].x == sites[b].x && a < b);
+  });
+  std::vector<char> right(sites.size(), 1);
+  for (int k = 0; k < n / 2; ++k) right[by_x[k]] = 0;
+  const double cut = sites[by_x[n / 2]].x;
+  const double band = kBand * std::sqrt(width * height / n);
+  if (!(band > 0.0) || !std::isfinite(band)) return std::nullopt;
+
+  // Half h owns the sites with right == h and has the other side's within the band as ghosts.
+  Half halves[2];
+  halves[0].far.edge = cut + band, halves[0].far.sign = 1.0;
+  halves[1].side = 1, halves[1].far.edge = cut - band, halves[1].far.sign = -1.0;
   for (int i = 0; i < n; ++i) {
-    std::sort(adj.neighbors.begin() + adj.offsets[i], adj.neighbors.begin() + adj.offsets[i + 1]);
+    const int side = right[i];
+    halves[side].ids.push_back(i);
+    Half& other = halves[1 - side];
+    if (std::abs(sites[i].x - cut) < band) {
+      other.ids.push_back(i);
+    } else {
+      other.far.sites.push_back({sites[i], weights[i]});
+      other.far.max_weight = std::max(other.far.max_weight, weights[i]);
+    }
   }
-  return adj;
+  for (Half& h : halves) {
+    FarSide& f = h.far;
+    std::sort(f.sites.begin(), f.sites.end(), [&](const WeightedSite& a, const WeightedSite& b) {
+      return f.sign * a.at.x < f.sign * b.at.x;
+    });
+  }
+  std::vector<char> visible(sites.size(), 0);  // each half writes its own sites' flags
+  parallel_chunks(2, thread_count(threads, 2), [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t h = begin; h < end; ++h) {
+      halves[h].ok = half_stars(sites, weights, width, height, right, halves[h], visible);
+    }
+  });
+  if (!halves[0].ok || !halves[1].ok) return std::nullopt;
+  std::vector<std::pair<int, int>>& pairs = halves[0].pairs;
+  pairs.insert(pairs.end(), halves[1].pairs.begin(), halves[1].pairs.end());
+  std::vector<std::pair<int, int>>().swap(halves[1].pairs);
+  return from_pairs(n, pairs, std::move(visible));
+}
+
+Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights,
+                          double width, double height, int threads) {
+  if (sites.size() >= kSplitSites && width > 0.0 && height > 0.0) {
+    if (std::optional<Adjacency> adj =
+            split_power_neighbors(sites, weights, width, height, threads)) {
+      return std::move(*adj);
+    }
+  }
+  return whole_triangulation(sites, weights);
 }
 
 }  // namespace scribble::detail

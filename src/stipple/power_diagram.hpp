@@ -1,6 +1,7 @@
 // Power-diagram adjacency behind a CGAL-free interface (CGAL stays in power_diagram.cpp).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "scribble/geometry.hpp"
@@ -18,9 +19,19 @@ struct Adjacency {
 // Sites i, j are neighbours when their power cells (power distance |x - p_i|^2 - w_i) share an
 // edge in the plane: the edges of CGAL's regular triangulation. Hidden sites (empty power
 // cells) and all but one of a set of coincident sites get no neighbours. Exact predicates, so
-// collinear and duplicate input is handled. O(n log n) expected.
+// collinear and duplicate input is handled. O(n log n) expected. Given the frame [0, width] x
+// [0, height] that the cells are clipped to (sites inside it), from 50,000 sites the lists are
+// built from two halves on `threads` (power_diagram.cpp): then pairs whose cells meet only
+// outside the frame may be missing, and pairs whose cells do not meet may be listed (their
+// bisectors do not cut the clipped cells). The result does not depend on `threads`.
 // REQUIRES: weights.size() == sites.size().
-Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights);
+Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights,
+                          double width = 0.0, double height = 0.0, int threads = 1);
+// The two halves' lists alone (power_neighbors uses them from 50,000 sites), or nothing when
+// they cannot be shown to give the whole triangulation's cells inside the frame.
+std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
+                                               const std::vector<double>& weights, double width,
+                                               double height, int threads);
 
 // A site with its power weight (power distance |x - at|^2 - weight).
 struct WeightedSite {

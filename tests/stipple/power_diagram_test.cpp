@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "stipple/cells.hpp"
+
 namespace scribble::detail {
 namespace {
 
@@ -70,6 +72,62 @@ TEST(PowerNeighbors, LatticeCellsHaveTheirFourSideNeighbours) {
       sides += dx + dy == 1;
     }
     EXPECT_EQ(sides, (x > 0) + (x < k - 1) + (y > 0) + (y < k - 1));
+  }
+}
+
+// Mean |area difference| of the cells clipped to the frame, from two adjacencies.
+double cell_difference(const std::vector<Point>& sites, const std::vector<double>& weights,
+                       const Adjacency& a, const Adjacency& b, double w, double h) {
+  std::vector<Point> pa, pb;
+  std::vector<int> la, lb;
+  ClipScratch scratch;
+  const auto area = [](const std::vector<Point>& p) {
+    double s = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Point& u = p[k];
+      const Point& v = p[(k + 1) % p.size()];
+      s += 0.5 * (u.x * v.y - v.x * u.y);
+    }
+    return s;
+  };
+  double sum = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const int s = static_cast<int>(i);
+    clip_cell(s, sites, weights, a, w, h, pa, la, scratch);
+    clip_cell(s, sites, weights, b, w, h, pb, lb, scratch);
+    sum += std::abs(area(pa) - area(pb));
+  }
+  return sum / static_cast<double>(sites.size());
+}
+
+// From 50,000 sites the lists come from two halves triangulated apart: the cells clipped to the
+// frame are those of the whole triangulation, the same for any thread count -- also when one
+// heavy site's cell reaches across the cut (the halves cannot tell, and the whole set is
+// triangulated at once).
+TEST(PowerNeighbors, TwoHalvesGiveTheCellsOfTheWholeTriangulation) {
+  const double w = 400.0, h = 300.0;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> ux(0.0, w), uy(0.0, h), uw(0.0, 1.0);
+  std::vector<Point> sites(60000);
+  std::vector<double> weights(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    sites[i] = {ux(rng), uy(rng)};
+    weights[i] = uw(rng) * (w * h / static_cast<double>(sites.size()));
+  }
+  for (int heavy = 0; heavy < 2; ++heavy) {
+    if (heavy == 1) {
+      sites[7] = {0.9 * w, 0.5 * h};
+      weights[7] = 0.5 * w * w;  // its cell covers most of the frame
+    }
+    SCOPED_TRACE(heavy);
+    const Adjacency whole = power_neighbors(sites, weights);
+    EXPECT_EQ(split_power_neighbors(sites, weights, w, h, 1).has_value(), heavy == 0);
+    const Adjacency one = power_neighbors(sites, weights, w, h, 1);
+    const Adjacency two = power_neighbors(sites, weights, w, h, 2);
+    EXPECT_EQ(one.offsets, two.offsets);
+    EXPECT_EQ(one.neighbors, two.neighbors);
+    EXPECT_EQ(one.visible, whole.visible);
+    EXPECT_LT(cell_difference(sites, weights, whole, one, w, h), 1e-9);
   }
 }
 
