@@ -30,8 +30,8 @@ struct TourOptions {
   // time_limit is only a cap. In [0, 1e6]; 0 = no count from the points.
   double kicks_per_point = 0.0;
   std::uint64_t seed = 1;
-  // Worker threads (0 = one per core): from 50,000 cities the kicks run on two halves of the
-  // instance at once (docs/tsp.md). The tour does not depend on it.
+  // Worker threads (0 = one per core): from 50,000 cities the first local search and the kicks
+  // run on two halves of the instance at once (docs/tsp.md). The tour does not depend on it.
   int threads = 0;
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;
@@ -56,10 +56,12 @@ std::vector<int> solve_tour(const std::vector<Point>& points, const TourOptions&
 // solve_tour plus what the solver did.
 struct TourResult {
   std::vector<int> order;
-  double length = 0.0;          // under the distance that was optimised
-  double seconds = 0.0;         // wall time of the whole solve
-  std::int64_t kicks = 0;       // kicks performed (pass as max_kicks to reproduce the tour)
-  double initial_length = 0.0;  // after construction and the first local search
+  double length = 0.0;     // under the distance that was optimised
+  double seconds = 0.0;    // wall time of the whole solve
+  std::int64_t kicks = 0;  // kicks performed (pass as max_kicks to reproduce the tour)
+  // After construction and the first local search (from 50,000 cities: the two halves after
+  // theirs, joined; docs/tsp.md).
+  double initial_length = 0.0;
 };
 TourResult solve_tour_result(const std::vector<Point>& points, const TourOptions& options);
 

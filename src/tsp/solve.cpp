@@ -235,18 +235,20 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
   return kicks;
 }
 
-// ---- Kicks on two halves at once -----------------------------------------------------------
-// From kSplitCities cities the kick phase runs on two halves of the instance, one thread each:
-// the cities split at the median x (ties by y, then number), each half's cities taken in the
-// order of the tour and solved as a tour of their own (a local search that mends the cut,
-// then the half's share of the kicks, a seed each); the two cycles are then joined by the
+// ---- Two halves at once ------------------------------------------------------------------
+// From kSplitCities cities the first local search and the kicks run on two halves of the
+// instance, one thread each: the cities split at the median x (ties by y, then number), each
+// half's cities taken in the order of the greedy tour and solved as a tour of their own (the
+// first local search, which also mends the cut, then the half's share of the kicks, a seed
+// each); the two cycles are then joined by the
 // cheapest exchange of one edge each among candidate pairs across the cut, and the cities with
 // a candidate across it are searched again. The tour does not depend on the thread count.
 constexpr int kSplitCities = 50000;
 
 struct Half {
-  std::vector<int> cities;  // in tour order (the caller's numbering)
-  std::vector<int> order;   // the half's tour after its kicks, the caller's numbering
+  std::vector<int> cities;    // in tour order (the caller's numbering)
+  std::vector<int> searched;  // the half's tour after its first local search (if kicked)
+  std::vector<int> order;     // the half's tour after its kicks, the caller's numbering
   std::int64_t kicks = 0;
 };
 
@@ -255,9 +257,9 @@ int probe_limit(int n) {
       std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
 }
 
-void kick_half(Half& half, const std::vector<Point>& points, MetricKind kind, double eps,
-               const TourOptions& options, std::int64_t max_kicks,
-               std::chrono::steady_clock::time_point start, const std::atomic<bool>& stop) {
+void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, double eps,
+                const TourOptions& options, std::int64_t max_kicks,
+                std::chrono::steady_clock::time_point start, const std::atomic<bool>& stop) {
   const int m = static_cast<int>(half.cities.size());
   std::vector<Point> sub(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) sub[i] = points[half.cities[i]];
@@ -267,12 +269,20 @@ void kick_half(Half& half, const std::vector<Point>& points, MetricKind kind, do
   std::iota(identity.begin(), identity.end(), 0);
   detail::LinKernighan search(d, identity, c.nbr, c.k, eps, probe_limit(m));
   search.push_all();
-  search_queued(search, [&](std::size_t) {
+  double shown = 0.1;  // as first_local_search reports it (the queue can grow again)
+  search_queued(search, [&](std::size_t queued) {
     if (stop.load(std::memory_order_relaxed)) throw Cancelled();
+    const double done = 1.0 - static_cast<double>(queued) / m;
+    shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
+    report_progress(options.progress, "tour", shown);
   });
+  const auto in_caller_numbers = [&](std::vector<int> order) {
+    for (int& city : order) city = half.cities[city];
+    return order;
+  };
+  if (max_kicks != 0) half.searched = in_caller_numbers(search.order());
   half.kicks = kick_schedule(search, m, options, max_kicks, start, &stop);
-  half.order = search.order();
-  for (int& city : half.order) city = half.cities[city];
+  half.order = in_caller_numbers(search.order());
 }
 
 // The two halves' cycles as one tour, joined where one edge of each is exchanged for two
@@ -314,12 +324,14 @@ std::vector<int> join_halves(const Half& a, const Half& b, const Metric& d,
   return order;
 }
 
-// The kick phase on two halves (see above), from the tour `order` after the first local
-// search; returns the joined, re-searched tour and sets `kicks`.
-std::vector<int> split_kicks(const std::vector<int>& order, const std::vector<Point>& points,
-                             const Metric& d, const Candidates& candidates, double eps,
-                             const TourOptions& options, std::int64_t max_kicks,
-                             std::chrono::steady_clock::time_point start, std::int64_t& kicks) {
+// The first local search and the kick phase on two halves (see above), from the greedy tour
+// `order`; returns the joined, re-searched tour and sets `kicks` and `initial_length` (the
+// halves after their first local search, joined).
+std::vector<int> split_search(const std::vector<int>& order, const std::vector<Point>& points,
+                              const Metric& d, const Candidates& candidates, double eps,
+                              const TourOptions& options, std::int64_t max_kicks,
+                              std::chrono::steady_clock::time_point start, std::int64_t& kicks,
+                              double& initial_length) {
   const int n = static_cast<int>(order.size());
   std::vector<int> by_x(static_cast<std::size_t>(n));
   std::iota(by_x.begin(), by_x.end(), 0);
@@ -344,7 +356,7 @@ std::vector<int> split_kicks(const std::vector<int>& order, const std::vector<Po
           o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
           if (h != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
           try {
-            kick_half(halves[h], points, d.kind(), eps, o, budgets[h], start, stop);
+            solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, stop);
           } catch (...) {
             stop = true;  // the other half stops too
             throw;
@@ -366,6 +378,13 @@ std::vector<int> split_kicks(const std::vector<int>& order, const std::vector<Po
                               candidates.nbr, candidates.k, eps, probe_limit(n));
   joined.push_cities(seam);
   search_queued(joined, [](std::size_t) {});
+  if (max_kicks == 0) {
+    initial_length = joined.length();
+  } else {
+    for (Half& h : halves) h.order.swap(h.searched);
+    initial_length =
+        detail::closed_length(d, join_halves(halves[0], halves[1], d, candidates, side));
+  }
   return joined.order();
 }
 
@@ -386,18 +405,18 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
 
   Renumbering r = renumber(points, greedy, candidates);
   const Metric dl(d.kind(), r.points);
-  std::vector<int> identity(static_cast<std::size_t>(n));
+  std::vector<int> identity(static_cast<std::size_t>(n));  // the greedy tour, renumbered
   std::iota(identity.begin(), identity.end(), 0);
   const double eps = smallest_gain(points, d);
-  detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
-  // Kicks draw their cities in the original numbering, so tours do not depend on it.
-  search.set_kick_cities(std::move(r.inverse));
-  result.initial_length = first_local_search(search, n, options.progress);
   std::vector<int> order;
-  if (n >= kSplitCities && max_kicks != 0) {
-    order = split_kicks(search.order(), r.points, dl, candidates, eps, options, max_kicks, start,
-                        result.kicks);
+  if (n >= kSplitCities) {
+    order = split_search(identity, r.points, dl, candidates, eps, options, max_kicks, start,
+                         result.kicks, result.initial_length);
   } else {
+    detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
+    // Kicks draw their cities in the original numbering, so tours do not depend on it.
+    search.set_kick_cities(std::move(r.inverse));
+    result.initial_length = first_local_search(search, n, options.progress);
     result.kicks = kick_schedule(search, n, options, max_kicks, start);
     order = search.order();
   }
