@@ -7,12 +7,15 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/parallel.hpp"
+
 namespace scribble::detail {
 
 namespace {
 
 constexpr int kLeaf = 8;
-constexpr int kQuadrantBudget = 512;  // points a quadrant query may examine
+constexpr int kQuadrantBudget = 512;   // points a quadrant query may examine
+constexpr int kRowsPerThread = 20000;  // below this many rows a thread costs more than it saves
 
 class KdTree {
  public:
@@ -152,38 +155,45 @@ class KdTree {
 
 }  // namespace
 
-std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int per_quadrant) {
+std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int per_quadrant,
+                                    int threads) {
   const int n = static_cast<int>(points.size());
   std::vector<int> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(k), -1);
   if (n < 2 || k <= 0) return out;
-  KdTree tree(points);
-  std::vector<int> nearest(static_cast<std::size_t>(k)),
-      quad(static_cast<std::size_t>(per_quadrant));
-  std::vector<int> row;
-  for (int i = 0; i < n; ++i) {
-    row.clear();
-    for (int q = 0; q < 4 && per_quadrant > 0; ++q) {
-      tree.query(i, per_quadrant, quad.data(), q);
-      for (int j : quad) {
-        if (j >= 0) row.push_back(j);
-      }
-    }
-    tree.query(i, k, nearest.data());
-    for (int j : nearest) {
-      if (static_cast<int>(row.size()) >= k) break;
-      if (j >= 0 && std::find(row.begin(), row.end(), j) == row.end()) row.push_back(j);
-    }
-    auto d2 = [&](int j) {
-      const double dx = points[j].x - points[i].x, dy = points[j].y - points[i].y;
-      return dx * dx + dy * dy;
-    };
-    std::sort(row.begin(), row.end(), [&](int a, int b) {
-      const double da = d2(a), db = d2(b);
-      return da < db || (da == db && a < b);
-    });
-    row.resize(std::min<std::size_t>(row.size(), static_cast<std::size_t>(k)));
-    std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(i) * k);
-  }
+  const KdTree built(points);
+  // Rows are independent: each thread queries its own copy of the tree (queries keep state).
+  const int chunks = std::clamp(n / kRowsPerThread, 1, std::max(1, threads));
+  parallel_chunks(
+      static_cast<std::size_t>(n), chunks, [&](int, std::size_t begin, std::size_t end) {
+        KdTree tree = built;
+        std::vector<int> nearest(static_cast<std::size_t>(k)),
+            quad(static_cast<std::size_t>(per_quadrant));
+        std::vector<int> row;
+        for (int i = static_cast<int>(begin); i < static_cast<int>(end); ++i) {
+          row.clear();
+          for (int q = 0; q < 4 && per_quadrant > 0; ++q) {
+            tree.query(i, per_quadrant, quad.data(), q);
+            for (int j : quad) {
+              if (j >= 0) row.push_back(j);
+            }
+          }
+          tree.query(i, k, nearest.data());
+          for (int j : nearest) {
+            if (static_cast<int>(row.size()) >= k) break;
+            if (j >= 0 && std::find(row.begin(), row.end(), j) == row.end()) row.push_back(j);
+          }
+          auto d2 = [&](int j) {
+            const double dx = points[j].x - points[i].x, dy = points[j].y - points[i].y;
+            return dx * dx + dy * dy;
+          };
+          std::sort(row.begin(), row.end(), [&](int a, int b) {
+            const double da = d2(a), db = d2(b);
+            return da < db || (da == db && a < b);
+          });
+          row.resize(std::min<std::size_t>(row.size(), static_cast<std::size_t>(k)));
+          std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(i) * k);
+        }
+      });
   return out;
 }
 

@@ -14,7 +14,9 @@ std::vector<int> nearest_neighbors(const std::vector<Point>& points, int k);
 // Like nearest_neighbors, but each row first takes the `per_quadrant` nearest points in each
 // of the four quadrants around the point (Johnson & McGeoch's quadrant neighbours: they
 // connect clusters), then the nearest others up to k; sorted nearest first. A quadrant search
-// examines at most 512 points, so a far or empty quadrant may contribute fewer.
-std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int per_quadrant);
+// examines at most 512 points, so a far or empty quadrant may contribute fewer. Rows are
+// shared among `threads`; the lists do not depend on it.
+std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int per_quadrant,
+                                    int threads = 1);
 
 }  // namespace scribble::detail

@@ -116,11 +116,12 @@ struct Candidates {
   int k = 0;
 };
 
-Candidates candidate_lists(const std::vector<Point>& points, const Metric& d) {
+Candidates candidate_lists(const std::vector<Point>& points, const Metric& d, int threads = 1) {
   const int n = static_cast<int>(points.size());
   Candidates c;
   c.k = std::min(kNeighbors, n - 1);
-  c.nbr = detail::quadrant_neighbors(points, c.k, std::min(kPerQuadrant, c.k / 4));
+  c.nbr = detail::quadrant_neighbors(points, c.k, std::min(kPerQuadrant, c.k / 4),
+                                     detail::thread_count(threads));
   if (d.kind() != MetricKind::euclid) sort_rows(c.nbr, c.k, d);
   return c;
 }
@@ -398,7 +399,7 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
                                        std::chrono::steady_clock::time_point start,
                                        TourResult& result) {
   const int n = static_cast<int>(points.size());
-  Candidates candidates = candidate_lists(points, d);
+  Candidates candidates = candidate_lists(points, d, options.threads);
   report_progress(options.progress, "tour", 0.05);
   const std::vector<int> greedy = detail::greedy_tour(points, d, candidates.nbr, candidates.k);
   report_progress(options.progress, "tour", 0.1);
