@@ -1,8 +1,8 @@
 // Our tour solver against Concorde's linkern, side by side, by instance class: for every file,
 // budget and seed, one run of `scribble tsp FILE --time T --seed S` and then one of
-// `linkern -Q -s S -t T -R 1000000000 FILE`, alternately, in fresh processes, so that a drift
-// in the machine's speed hits both alike. Both tours are read back and measured here under the
-// file's own distance (neither program's printed length is trusted).
+// `linkern -Q -s S -t T' -R 1000000000 FILE` (T' below), alternately, in fresh processes, so that a
+// drift in the machine's speed hits both alike. Both tours are read back and measured here under
+// the file's own distance (neither program's printed length is trusted).
 //
 //   bench_tsp_versus --linkern PATH [--scribble PATH] [--budgets 1,10] [--seeds 1,2,3]
 //                    [--optima FILE] FILE.tsp ...
@@ -19,10 +19,13 @@
 // instances, otherwise the best tour either solver found on that instance in this run (over
 // all budgets and seeds). Progress goes to stderr, one line a run.
 //
-// Budgets are not quite equal: --time bounds our whole solve (file reading excluded), linkern's
-// -t only its kick loop (reading, k-d tree, candidate set and starting tour come on top); the
-// wall columns show what each run took. linkern's default kick count (-R) is n, so -R is set
-// out of reach and only -t stops it.
+// Equal budgets: --time bounds our whole solve (file reading excluded), linkern's -t only its
+// first local search and kick loop (its k-d tree, candidate set and starting tour come on top:
+// 0.01-0.1 s at 1-15k cities, over a second at 10^5). So each instance first gets one
+// calibration run of linkern, whose printed "Time to ..." lines give that setup time s, and
+// linkern then runs with -t max(T - s, 0.01); the wall columns show what each run took (either
+// program overshoots where its construction alone exceeds T). linkern's default kick count
+// (-R) is n, so -R is set out of reach and only -t stops it.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -132,6 +135,19 @@ std::vector<int> read_edge_list_tour(const std::string& path, int n) {
   return order;
 }
 
+// linkern's setup before its -t clock starts: the sum of the "Time to build kdtree", "Time to
+// find quad 3-nearest" and "Time to grow tour" lines of a verbose run with a negligible -t.
+double linkern_setup(const std::string& linkern, const std::string& file, const fs::path& tmp) {
+  const Run r = run("'" + linkern + "' -s 1 -t 0.001 -R 1000000000 -o '" +
+                    (tmp / "calibrate.tour").string() + "' '" + file + "' 2>&1");
+  if (r.status != 0) throw scribble::Error(file, "linkern failed:\n" + r.output);
+  double setup = 0.0;
+  std::istringstream in(r.output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("Time to ", 0) == 0) setup += std::stod(line.substr(line.rfind(':') + 1));
+  return setup;
+}
+
 struct Pair {
   double ours = 0.0, linkern = 0.0;            // tour lengths
   double ours_wall = 0.0, linkern_wall = 0.0;  // seconds
@@ -141,6 +157,7 @@ struct Instance {
   std::string stem, cls, ref_kind;
   std::size_t n = 0;
   double ref = 0.0;
+  double linkern_setup = 0.0;                // seconds, taken off linkern's -t
   std::map<double, std::vector<Pair>> runs;  // by budget, one pair per seed
 };
 
@@ -180,11 +197,13 @@ Instance measure(const std::string& file, const Config& cfg,
   const int n = static_cast<int>(inst.n);
   const std::string ours_tour = (tmp / "ours.tour").string();
   const std::string lk_tour = (tmp / "linkern.tour").string();
+  inst.linkern_setup = linkern_setup(cfg.linkern, file, tmp);
   for (double budget : cfg.budgets) {
     for (double seed_value : cfg.seeds) {
       const auto seed = static_cast<long long>(seed_value);
-      char b[32];
+      char b[32], lb[32];
       std::snprintf(b, sizeof b, "%g", budget);
+      std::snprintf(lb, sizeof lb, "%.3f", std::max(budget - inst.linkern_setup, 0.01));
       const std::string s = std::to_string(seed);
       Pair p;
       fs::remove(ours_tour);
@@ -195,7 +214,7 @@ Instance measure(const std::string& file, const Config& cfg,
           scribble::tour_length(problem, scribble::read_tsplib_tour(ours_tour, inst.n)));
       p.ours_wall = a.seconds;
       fs::remove(lk_tour);
-      const Run l = run(quote(cfg.linkern) + " -Q -s " + s + " -t " + b + " -R 1000000000 -o " +
+      const Run l = run(quote(cfg.linkern) + " -Q -s " + s + " -t " + lb + " -R 1000000000 -o " +
                         quote(lk_tour) + " " + quote(file) + " 2>&1");
       if (l.status != 0) throw scribble::Error(file, "linkern failed:\n" + l.output);
       p.linkern =
@@ -239,8 +258,8 @@ Means means(const Instance& inst, const std::vector<Pair>& pairs) {
 void print_tables(const std::vector<Instance>& all) {
   std::printf(
       "| class | instance | n | budget s | reference | ours %% | linkern %% | ours − linkern |"
-      " shorter: ours / linkern | wall s: ours / linkern |\n"
-      "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: |\n");
+      " shorter: ours / linkern | wall s: ours / linkern | linkern setup s |\n"
+      "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   // class -> budget -> (sum of ours, sum of linkern, instances)
   std::map<std::string, std::map<double, std::vector<Means>>> by_class;
   for (const Instance& inst : all)
@@ -248,10 +267,11 @@ void print_tables(const std::vector<Instance>& all) {
       const Means m = means(inst, pairs);
       by_class[inst.cls][budget].push_back(m);
       std::printf(
-          "| %s | %s | %zu | %g | %s | %.3f | %.3f | %+.3f | %d / %d of %d | %.2f / %.2f |\n",
+          "| %s | %s | %zu | %g | %s | %.3f | %.3f | %+.3f | %d / %d of %d | %.2f / %.2f | %.2f "
+          "|\n",
           inst.cls.c_str(), inst.stem.c_str(), inst.n, budget, inst.ref_kind.c_str(), m.ours,
           m.linkern, m.ours - m.linkern, m.ours_better, m.linkern_better, m.count, m.ours_wall,
-          m.linkern_wall);
+          m.linkern_wall, inst.linkern_setup);
     }
   std::printf(
       "\n| class | budget s | instances | ours %% | linkern %% | ours − linkern |\n"
