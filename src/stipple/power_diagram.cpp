@@ -177,47 +177,75 @@ Adjacency whole_triangulation(const std::vector<Point>& sites, const std::vector
 // ---- Two halves at once ---------------------------------------------------------------------
 // From kSplitSites sites the triangulation is built as two halves, on two threads: the sites
 // split at the median x (ties by index), each half triangulated with the other half's sites
-// within kBand spacings of the cut as ghosts. What the cells need is each site's power cell
-// inside the frame. A site's cell in its half contains its true cell; they are equal inside
-// the frame when no site the half lacks has lower power anywhere in the half's cell there:
-// checked at the orthogonal circles of its faces (the cell's corners) against a bound from the
-// cut, and where that does not decide (a corner near the cut, a cell open to the outside), at
-// the corners of the cell clipped to the frame, against the missing sites themselves. The
+// within a band of the cut as ghosts. What the cells need is each site's power cell inside the
+// frame. A site's cell in its half contains its true cell; they are equal inside the frame
+// when no site the half lacks has lower power anywhere in the half's cell there: checked at the
+// orthogonal circles of its faces (the cell's corners) against bounds per strip of rows (see
+// FarSide), and where those do not decide (a corner near the cut, a cell open to the outside),
+// at the corners of the cell clipped to the frame, against the missing sites themselves. The
 // lists are then the union of both halves' (an extra neighbour's bisector does not cut the
-// true cell). When a check fails the whole set is triangulated at once, so the cells never
-// depend on the split, and the split never on the thread count.
+// true cell). When a check fails, a wider band is tried, then the whole set is triangulated at
+// once, so the cells never depend on the split, and the split never on the thread count.
 constexpr std::size_t kSplitSites = 50000;
-constexpr double kBand = 4.0;        // ghost band, in mean site spacings
+// Ghost bands tried, in mean site spacings: the wider one for the large cells of light areas
+// near the cut.
+constexpr double kBands[] = {4.0, 16.0};
 constexpr double kScanFactor = 4.0;  // site-by-site checks allowed, per site of the half
 constexpr double kSlack = 1e-9;      // relative margin of the checks (the rest is degenerate)
 
+// The sites a half lacks, in strips of rows. A far site q lies at dq = |q.x - edge| >= 0
+// beyond the band's far edge, so from a point p inside the band (gap = its distance to the
+// edge) its power is |p - q|^2 - w_q >= gap^2 + dy^2 + dq^2 - w_q: a strip's largest
+// w_q - dq^2 bounds all its sites at once (distant heavy sites of a light area do not count).
 struct FarSide {
-  std::vector<WeightedSite> sites;  // the sites a half lacks, nearest the cut first
-  double edge = 0.0;                // x of the band's far edge
-  double sign = 1.0;                // +1: the far side lies at x >= edge, -1: at x <= edge
-  double max_weight = -INFINITY;
+  double edge = 0.0;   // x of the band's far edge
+  double sign = 1.0;   // +1: the far side lies at x >= edge, -1: at x <= edge
+  double strip = 1.0;  // strip height
+  std::vector<std::vector<WeightedSite>> strips;  // by y; each nearest the edge first
+  std::vector<double> reach;                      // per strip: max w_q - dq^2
+  std::vector<double> weight;                     // per strip: max w_q
+  double max_reach = -INFINITY, max_weight = -INFINITY;
+
+  void add(const WeightedSite& q) {
+    const std::size_t s =
+        std::min(strips.size() - 1, static_cast<std::size_t>(std::max(0.0, q.at.y / strip)));
+    strips[s].push_back(q);
+    const double dq = sign * (q.at.x - edge);
+    reach[s] = std::max(reach[s], q.weight - dq * dq);
+    weight[s] = std::max(weight[s], q.weight);
+    max_reach = std::max(max_reach, reach[s]);
+    max_weight = std::max(max_weight, weight[s]);
+  }
 };
 
-// Whether every far site q has power |p - q|^2 - w_q above `power` at p, by the bound from the
-// band's edge alone (nothing is scanned).
-bool beyond_reach(const FarSide& far, Point p, double power) {
-  const double t = power + far.max_weight;  // |p - q|^2 must exceed power + w_q <= t
-  if (!(t >= 0.0)) return std::isfinite(t) || far.sites.empty();
+// Whether every far site q has power |p - q|^2 - w_q above `power` at p, by the strips'
+// bounds; with a `budget`, site by site in the strips the bound does not clear (at most
+// `budget` sites looked at in all).
+bool lowest_power(const FarSide& far, Point p, double power, double* budget = nullptr) {
+  // Inside the band |p.x - q.x| >= gap + dq; beyond its edge (a large cell) only dy counts.
   const double gap = far.sign * (far.edge - p.x);
-  return gap > 0.0 && gap * gap > t * (1.0 + kSlack) + 1e-300;
-}
-
-// The same, site by site where the bound does not decide; `budget` caps the sites looked at.
-bool lowest_power(const FarSide& far, Point p, double power, double& budget) {
-  if (beyond_reach(far, p, power)) return true;
-  const double reach = std::sqrt(power + far.max_weight) * (1.0 + kSlack);
-  for (const WeightedSite& q : far.sites) {
-    if (far.sign * (q.at.x - p.x) > reach) break;
-    if (--budget < 0.0) return false;
-    const double dx = q.at.x - p.x, dy = q.at.y - p.y;
-    const double d2 = dx * dx + dy * dy;
-    if (!(d2 - q.weight - power > kSlack * (d2 + std::abs(q.weight) + std::abs(power)))) {
-      return false;
+  const bool inside = gap >= 0.0;
+  const double g2 = inside ? gap * gap : 0.0;
+  const auto clear = [&](double d2, double w) {
+    return d2 - w - power > kSlack * (d2 + std::abs(w) + std::abs(power)) + 1e-300;
+  };
+  const int n = static_cast<int>(far.strips.size());
+  const int home = std::clamp(static_cast<int>(p.y / far.strip), 0, n - 1);
+  for (int dir : {1, -1}) {
+    for (int s = dir > 0 ? home : home - 1; s >= 0 && s < n; s += dir) {
+      const double y0 = s * far.strip, y1 = y0 + far.strip;
+      const double dy = p.y < y0 ? y0 - p.y : (p.y > y1 ? p.y - y1 : 0.0);
+      const double d2 = g2 + dy * dy;
+      if (s != home && s != home - 1 && clear(d2, inside ? far.max_reach : far.max_weight)) break;
+      if (far.strips[s].empty() || clear(d2, inside ? far.reach[s] : far.weight[s])) continue;
+      if (budget == nullptr) return false;
+      for (const WeightedSite& q : far.strips[s]) {
+        const double dq = far.sign * (q.at.x - far.edge);
+        if (inside && clear(d2 + dq * dq, q.weight)) continue;
+        if (--*budget < 0.0) return false;
+        const double ex = q.at.x - p.x, ey = q.at.y - p.y;
+        if (!clear(ex * ex + ey * ey, q.weight)) return false;
+      }
     }
   }
   return true;
@@ -265,7 +293,7 @@ bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weig
     if (!rt.is_infinite(f) &&
         orthogonal_circle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), c,
                           r2) &&
-        beyond_reach(half.far, c, r2)) {
+        lowest_power(half.far, c, r2)) {
       continue;
     }
     for (int k = 0; k < 3; ++k) {
@@ -307,17 +335,17 @@ bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weig
     clip_cell(i, sites, weights, star, width, height, polygon, labels, scratch);
     for (const Point& p : polygon) {
       const double dx = p.x - sites[i].x, dy = p.y - sites[i].y;
-      if (!lowest_power(half.far, p, dx * dx + dy * dy - weights[i], budget)) return false;
+      if (!lowest_power(half.far, p, dx * dx + dy * dy - weights[i], &budget)) {
+        return false;
+      }
     }
   }
   return true;
 }
 
-}  // namespace
-
-std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
-                                               const std::vector<double>& weights, double width,
-                                               double height, int threads) {
+std::optional<Adjacency> split_with_band(const std::vector<Point>& sites,
+                                         const std::vector<double>& weights, double width,
+                                         double height, int threads, double spacings) {
   const int n = static_cast<int>(sites.size());
   std::vector<int> by_x(sites.size());
   for (int i = 0; i < n; ++i) by_x[i] = i;
@@ -327,13 +355,22 @@ std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
   std::vector<char> right(sites.size(), 1);
   for (int k = 0; k < n / 2; ++k) right[by_x[k]] = 0;
   const double cut = sites[by_x[n / 2]].x;
-  const double band = kBand * std::sqrt(width * height / n);
+  const double band = spacings * std::sqrt(width * height / n);
   if (!(band > 0.0) || !std::isfinite(band)) return std::nullopt;
 
   // Half h owns the sites with right == h and has the other side's within the band as ghosts.
   Half halves[2];
-  halves[0].far.edge = cut + band, halves[0].far.sign = 1.0;
-  halves[1].side = 1, halves[1].far.edge = cut - band, halves[1].far.sign = -1.0;
+  halves[1].side = 1;
+  for (Half& h : halves) {
+    FarSide& f = h.far;
+    f.sign = h.side == 0 ? 1.0 : -1.0;
+    f.edge = cut + f.sign * band;
+    f.strip = band;
+    const std::size_t strips = static_cast<std::size_t>(std::ceil(height / band)) + 1;
+    f.strips.resize(strips);
+    f.reach.assign(strips, -INFINITY);
+    f.weight.assign(strips, -INFINITY);
+  }
   for (int i = 0; i < n; ++i) {
     const int side = right[i];
     halves[side].ids.push_back(i);
@@ -341,15 +378,15 @@ std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
     if (std::abs(sites[i].x - cut) < band) {
       other.ids.push_back(i);
     } else {
-      other.far.sites.push_back({sites[i], weights[i]});
-      other.far.max_weight = std::max(other.far.max_weight, weights[i]);
+      other.far.add({sites[i], weights[i]});
     }
   }
   for (Half& h : halves) {
-    FarSide& f = h.far;
-    std::sort(f.sites.begin(), f.sites.end(), [&](const WeightedSite& a, const WeightedSite& b) {
-      return f.sign * a.at.x < f.sign * b.at.x;
-    });
+    for (auto& strip : h.far.strips) {
+      std::sort(strip.begin(), strip.end(), [&](const WeightedSite& a, const WeightedSite& b) {
+        return h.far.sign * a.at.x < h.far.sign * b.at.x;
+      });
+    }
   }
   std::vector<char> visible(sites.size(), 0);  // each half writes its own sites' flags
   parallel_chunks(2, thread_count(threads, 2), [&](int, std::size_t begin, std::size_t end) {
@@ -362,6 +399,17 @@ std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
   pairs.insert(pairs.end(), halves[1].pairs.begin(), halves[1].pairs.end());
   std::vector<std::pair<int, int>>().swap(halves[1].pairs);
   return from_pairs(n, pairs, std::move(visible));
+}
+
+}  // namespace
+
+std::optional<Adjacency> split_power_neighbors(const std::vector<Point>& sites,
+                                               const std::vector<double>& weights, double width,
+                                               double height, int threads) {
+  for (const double spacings : kBands) {
+    if (auto adj = split_with_band(sites, weights, width, height, threads, spacings)) return adj;
+  }
+  return std::nullopt;
 }
 
 Adjacency power_neighbors(const std::vector<Point>& sites, const std::vector<double>& weights,
