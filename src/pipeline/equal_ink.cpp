@@ -13,8 +13,6 @@
 namespace scribble {
 namespace {
 
-constexpr double kBracketMargin = 1.01;
-
 double coverage_at(Drawing& d, bool dots, double w, int supersample) {
   (dots ? d.dot_diameter : d.line_width) = w;
   RasterOptions ro;
@@ -59,13 +57,10 @@ InkReport apply_equal_ink(Drawing& d, const InkOptions& o) {
   r.measured_ratio = r.nominal_ratio;
   if (!o.compensate) return r;
   // Bracket [lo, hi] with coverage(lo) <= target <= coverage(hi), then secant inside it.
-  // Coverage grows a little less than in proportion to the width (overlaps), so each step
-  // scales the width by target / coverage and 1 % more (at least 2 %, at most 1.5x): the
-  // bracket is then usually found in one step, and tight.
   double lo = 0.0, clo = 0.0, hi = r.nominal_width, chi = c0;
   while (chi < target * 0.999 && hi < 64.0 * r.nominal_width) {
     lo = hi, clo = chi;
-    hi *= chi > 0.0 ? std::clamp(kBracketMargin * target / chi, 1.02, 1.5) : 1.5;
+    hi *= 1.5;
     chi = coverage_at(d, dots, hi, o.supersample);
   }
   double best = hi, cbest = chi;
