@@ -35,17 +35,12 @@
 #include <vector>
 
 #include "scribble/error.hpp"
+#include "support/args.hpp"
 #include "support/process.hpp"
 
 namespace {
 
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
+using scribble::bench::parse_list;
 
 std::uint64_t mix(std::uint64_t& s) {
   std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);

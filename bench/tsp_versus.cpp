@@ -44,18 +44,13 @@
 
 #include "scribble/error.hpp"
 #include "scribble/tsp.hpp"
+#include "support/args.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
+using scribble::bench::parse_list;
 
 // Instance classes: TSPLIB files by name, generated ones by the first letter bench_tsp
 // --write-classes gives them.
