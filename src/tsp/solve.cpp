@@ -175,11 +175,13 @@ void search_queued(detail::LinKernighan& search, Tick&& tick) {
 }
 
 // Step 3, first local search: every city queued, search_queued. Reports progress 0.1..0.2;
-// returns the tour length.
-double first_local_search(detail::LinKernighan& search, int n, const ProgressCallback& progress) {
+// throws Cancelled once `stop` (if given) is set; returns the tour length.
+double first_local_search(detail::LinKernighan& search, int n, const ProgressCallback& progress,
+                          const std::atomic<bool>* stop = nullptr) {
   search.push_all();
   double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
   search_queued(search, [&](std::size_t queued) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) throw Cancelled();
     const double done = 1.0 - static_cast<double>(queued) / n;
     shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
     report_progress(progress, "tour", shown);
@@ -269,14 +271,7 @@ void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, d
   std::vector<int> identity(static_cast<std::size_t>(m));
   std::iota(identity.begin(), identity.end(), 0);
   detail::LinKernighan search(d, identity, c.nbr, c.k, eps, probe_limit(m));
-  search.push_all();
-  double shown = 0.1;  // as first_local_search reports it (the queue can grow again)
-  search_queued(search, [&](std::size_t queued) {
-    if (stop.load(std::memory_order_relaxed)) throw Cancelled();
-    const double done = 1.0 - static_cast<double>(queued) / m;
-    shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
-    report_progress(options.progress, "tour", shown);
-  });
+  first_local_search(search, m, options.progress, &stop);
   const auto in_caller_numbers = [&](std::vector<int> order) {
     for (int& city : order) city = half.cities[city];
     return order;
