@@ -19,7 +19,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 
 #include "core/parallel.hpp"
@@ -124,17 +123,17 @@ void triangulate(const std::vector<Point>& sites, const std::vector<double>& wei
 }
 
 // Sorted lists (the cells' rounding does not depend on how CGAL stores the triangulation) from
-// (site, neighbour) pairs.
-Adjacency from_pairs(int n, std::vector<std::pair<int, int>>& pairs, std::vector<char> visible) {
+// edges, each listed at both its ends.
+Adjacency from_edges(int n, std::vector<std::pair<int, int>>& edges, std::vector<char> visible) {
   Adjacency adj;
   adj.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& [a, b] : pairs) ++adj.offsets[a + 1];
+  for (const auto& [a, b] : edges) ++adj.offsets[a + 1], ++adj.offsets[b + 1];
   for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
   adj.neighbors.resize(static_cast<std::size_t>(adj.offsets[n]));
   std::vector<int> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-  for (const auto& [a, b] : pairs) adj.neighbors[fill[a]++] = b;
-  std::vector<std::pair<int, int>>().swap(pairs);
-  // Sorted and without repeats (two halves may list a pair twice), compacted in place.
+  for (const auto& [a, b] : edges) adj.neighbors[fill[a]++] = b, adj.neighbors[fill[b]++] = a;
+  std::vector<std::pair<int, int>>().swap(edges);
+  // Sorted and without repeats (both halves may list an edge across the cut), in place.
   int kept = 0;
   for (int i = 0; i < n; ++i) {
     const auto first = adj.neighbors.begin() + adj.offsets[i];
@@ -162,16 +161,14 @@ Adjacency whole_triangulation(const std::vector<Point>& sites, const std::vector
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) {
     visible[v->info()] = 1;
   }
-  std::vector<std::pair<int, int>> pairs;
-  pairs.reserve(6 * static_cast<std::size_t>(rt.number_of_vertices()));
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * static_cast<std::size_t>(rt.number_of_vertices()));
   for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
     const auto f = e->first;
-    const int a = f->vertex(Regular::cw(e->second))->info();
-    const int b = f->vertex(Regular::ccw(e->second))->info();
-    pairs.emplace_back(a, b);
-    pairs.emplace_back(b, a);
+    edges.emplace_back(f->vertex(Regular::cw(e->second))->info(),
+                       f->vertex(Regular::ccw(e->second))->info());
   }
-  return from_pairs(n, pairs, std::move(visible));
+  return from_edges(n, edges, std::move(visible));
 }
 
 // ---- Two halves at once ---------------------------------------------------------------------
@@ -270,11 +267,11 @@ struct Half {
   int side = 0;          // owns the sites i with side_of[i] == side
   std::vector<int> ids;  // its sites and ghosts, ascending
   FarSide far;
-  std::vector<std::pair<int, int>> pairs;  // (site, neighbour), both ways
+  std::vector<std::pair<int, int>> edges;  // those with a site it owns
   bool ok = false;
 };
 
-// One half: the neighbour pairs of the sites it owns, or false when a cell could not be shown
+// One half: the edges at the sites it owns, or false when a cell could not be shown
 // to be the whole triangulation's inside the frame.
 bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weights, double width,
                 double height, const std::vector<char>& side_of, Half& half,
@@ -286,7 +283,7 @@ bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weig
     return !rt.is_infinite(v) && side_of[v->info()] == half.side;
   };
   // Sites with a cell corner the bound from the band does not clear, or a cell open outward.
-  std::vector<int> undecided;
+  std::vector<Regular::Vertex_handle> undecided;
   for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f) {
     Point c;
     double r2;
@@ -297,36 +294,32 @@ bool half_stars(const std::vector<Point>& sites, const std::vector<double>& weig
       continue;
     }
     for (int k = 0; k < 3; ++k) {
-      if (owned(f->vertex(k))) undecided.push_back(f->vertex(k)->info());
+      if (owned(f->vertex(k))) undecided.push_back(f->vertex(k));
     }
   }
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) {
     if (owned(v)) visible[v->info()] = 1;
   }
-  half.pairs.reserve(6 * half.ids.size());
+  half.edges.reserve(3 * half.ids.size());
   for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
     const auto a = e->first->vertex(Regular::cw(e->second));
     const auto b = e->first->vertex(Regular::ccw(e->second));
-    if (owned(a) || owned(b)) {
-      half.pairs.emplace_back(a->info(), b->info());
-      half.pairs.emplace_back(b->info(), a->info());
-    }
+    if (owned(a) || owned(b)) half.edges.emplace_back(a->info(), b->info());
   }
-  std::sort(undecided.begin(), undecided.end());
+  const auto by_site = [](Regular::Vertex_handle a, Regular::Vertex_handle b) {
+    return a->info() < b->info();
+  };
+  std::sort(undecided.begin(), undecided.end(), by_site);
   undecided.erase(std::unique(undecided.begin(), undecided.end()), undecided.end());
-  std::unordered_map<int, Regular::Vertex_handle> vertex;
-  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end() && !undecided.empty();
-       ++v) {
-    if (std::binary_search(undecided.begin(), undecided.end(), v->info())) vertex[v->info()] = v;
-  }
   double budget = kScanFactor * static_cast<double>(half.ids.size());
   std::vector<int> star;
   std::vector<Point> polygon;
   std::vector<int> labels;
   ClipScratch scratch;
-  for (const int i : undecided) {
+  for (const Regular::Vertex_handle v : undecided) {
+    const int i = v->info();
     star.clear();
-    auto e = rt.incident_vertices(vertex.at(i));
+    auto e = rt.incident_vertices(v);
     const auto e0 = e;
     do {
       if (!rt.is_infinite(e)) star.push_back(e->info());
@@ -395,10 +388,10 @@ std::optional<Adjacency> split_with_band(const std::vector<Point>& sites,
     }
   });
   if (!halves[0].ok || !halves[1].ok) return std::nullopt;
-  std::vector<std::pair<int, int>>& pairs = halves[0].pairs;
-  pairs.insert(pairs.end(), halves[1].pairs.begin(), halves[1].pairs.end());
-  std::vector<std::pair<int, int>>().swap(halves[1].pairs);
-  return from_pairs(n, pairs, std::move(visible));
+  std::vector<std::pair<int, int>>& edges = halves[0].edges;
+  edges.insert(edges.end(), halves[1].edges.begin(), halves[1].edges.end());
+  std::vector<std::pair<int, int>>().swap(halves[1].edges);
+  return from_edges(n, edges, std::move(visible));
 }
 
 }  // namespace
