@@ -185,8 +185,10 @@ Adjacency whole_triangulation(const std::vector<Point>& sites, const std::vector
 // once, so the cells never depend on the split, and the split never on the thread count.
 constexpr std::size_t kSplitSites = 50000;
 // Ghost bands tried, in mean site spacings: the wider one for the large cells of light areas
-// near the cut.
-constexpr double kBands[] = {4.0, 16.0};
+// near the cut. Not 4 first: on the A4 job's final stippling (camera, 287,000 points, light
+// cells at the cut) every 4-spacing split failed its check and was redone at 16, while 16
+// instead of 4 costs ~5 % more where 4 holds (0.27 s against 0.26 s a diagram).
+constexpr double kBands[] = {16.0, 64.0};
 constexpr double kScanFactor = 4.0;  // site-by-site checks allowed, per site of the half
 constexpr double kSlack = 1e-9;      // relative margin of the checks (the rest is degenerate)
 
