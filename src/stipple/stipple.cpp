@@ -27,9 +27,17 @@ namespace {
 using detail::CellEvaluation;
 using detail::CellIntegrator;
 
-constexpr double kFloor = 1e-6;           // density floor, relative to the mean density
-constexpr double kLloydTolerance = 5e-3;  // weight solves between Lloyd moves
+constexpr double kFloor = 1e-6;  // density floor, relative to the mean density
+// Weight solves between Lloyd moves only steer the next move: to 5 % (from 0.5 %: camera,
+// 287,000 points, 2 Newton steps instead of 3 in each of the early iterations' solves).
+constexpr double kLloydTolerance = 5e-2;
 constexpr int kLloydNewtonSteps = 3;
+// A Lloyd iteration's combined step is kept while every cell holds > 1/4 of the target and
+// none is off by half; else the weights are re-solved, from the step's weights (whose cells
+// are at hand) unless a cell fell below kResolveFromStep of the target.
+constexpr double kKeepMinMass = 0.25;
+constexpr double kKeepMaxError = 0.5;
+constexpr double kResolveFromStep = 0.1;
 constexpr double kLloydCgTolerance = 0.05;  // inexact Newton steps inside the Lloyd loop
 constexpr double kStartTolerance = 0.1;     // first weight solve, from the sampled points
 constexpr double kStartCgTolerance = 0.01;
@@ -119,9 +127,9 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
   std::vector<double> weights(sites.size(), 0.0);
   int done = 0;  // work units reported: Lloyd iterations, then the balancing
   const auto poll = [&] { report_progress(o.progress, kStage, progress_of(done, o)); };
-  auto solve = [&](double tolerance, double cg_tolerance, int steps) {
+  auto solve = [&](double tolerance, double cg_tolerance, int steps, bool evaluated = false) {
     const auto s = detail::solve_weights(integ, sites, weights, target, tolerance, cg_tolerance,
-                                         steps, eval, poll);
+                                         steps, eval, evaluated, poll);
     result.newton_steps += s.steps;
   };
   // Each Lloyd iteration costs one power diagram: the Newton step computed at the current
@@ -138,9 +146,13 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
       trial[i] = weights[i] + (stepped ? delta[i] : 0.0);
     }
     detail::evaluate_cells(integ, sites, trial, true, eval);
-    if (detail::min_cell_mass(eval) > 0.25 * target &&
-        detail::max_relative_error(eval, target) < 0.5) {
+    const double smallest = detail::min_cell_mass(eval);
+    if (smallest > kKeepMinMass * target &&
+        detail::max_relative_error(eval, target) < kKeepMaxError) {
       weights.swap(trial);
+    } else if (smallest > kResolveFromStep * target) {
+      weights.swap(trial);
+      solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps, true);
     } else {
       solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps);
     }

@@ -129,12 +129,14 @@ bool damped_step(const CellEvaluation& eval, double target, double keep, double 
 
 WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Point>& sites,
                           std::vector<double>& weights, double target, double tolerance,
-                          double cg_tolerance, int max_steps, CellEvaluation& eval,
+                          double cg_tolerance, int max_steps, CellEvaluation& eval, bool evaluated,
                           const std::function<void()>& poll) {
   WeightSolve out;
   const std::size_t n = sites.size();
-  evaluate_cells(integrator, sites, weights, true, eval);
-  ++out.evaluations;
+  if (!evaluated) {
+    evaluate_cells(integrator, sites, weights, true, eval);
+    ++out.evaluations;
+  }
   // A warm start from moved sites can hide a cell; weights 0 (the Voronoi diagram of distinct
   // sites) never do, so shrink towards them until every cell has mass.
   const double empty = 1e-12 * target;

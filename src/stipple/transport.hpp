@@ -22,13 +22,14 @@ struct WeightSolve {
 // keeps all masses above half their starting minimum and cuts the residual norm by (1 - alpha / 2).
 // Each Newton direction is an inexact solve to relative residual `cg_tolerance` (the damping
 // guards it; a loose one suits solves between Lloyd moves, which need no accuracy).
-// On return `eval` holds the cells (with couplings) at the returned weights. `poll` (if set)
-// runs before every step, so a cancellation can interrupt long solves.
+// On return `eval` holds the cells (with couplings) at the returned weights; with
+// `evaluated`, it already holds them at the given weights on entry (saves a power diagram).
+// `poll` (if set) runs before every step, so a cancellation can interrupt long solves.
 // REQUIRES: distinct sites inside the image, sites.size() >= 1, target * n = integrator.total().
 WeightSolve solve_weights(const CellIntegrator& integrator, const std::vector<Point>& sites,
                           std::vector<double>& weights, double target, double tolerance,
                           double cg_tolerance, int max_steps, CellEvaluation& eval,
-                          const std::function<void()>& poll = {});
+                          bool evaluated = false, const std::function<void()>& poll = {});
 
 // One undamped Newton step for the weights at `eval` (which must have couplings):
 // weights + delta would give every cell `target` to first order. Returns false if the linear

@@ -352,6 +352,28 @@ TEST(StippleCells, NewtonReachesEqualMassesFromAnyStart) {
   EXPECT_LE(s.max_error, 1e-6);
 }
 
+// The Lloyd loop re-solves from cells it already has: that must be the same solve as from
+// the weights alone.
+TEST(StippleCells, NewtonFromCellsAtHandIsTheSameSolve) {
+  const DensityMap d = random_density(40, 30, 12);
+  const detail::CellIntegrator integ(d, 1e-6);
+  const auto sites = detail::sample_points(d, 300, 6);
+  const double target = integ.total() / 300;
+  std::vector<double> start(sites.size());
+  for (std::size_t i = 0; i < start.size(); ++i) start[i] = 0.05 * static_cast<double>(i % 5);
+  std::vector<double> fresh = start, reused = start;
+  detail::CellEvaluation fresh_eval, reused_eval;
+  const auto a = detail::solve_weights(integ, sites, fresh, target, 1e-3, 1e-4, 20, fresh_eval);
+  detail::evaluate_cells(integ, sites, reused, true, reused_eval);
+  const auto b =
+      detail::solve_weights(integ, sites, reused, target, 1e-3, 1e-4, 20, reused_eval, true);
+  EXPECT_GE(a.steps, 1);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.evaluations, b.evaluations + 1);
+  EXPECT_EQ(fresh, reused);
+  EXPECT_LE(b.max_error, 1e-3);
+}
+
 TEST(StippleSample, HilbertOrderVisitsEveryPixelOnceThroughNeighbours) {
   for (auto [w, h] : {std::pair{7, 5}, {16, 16}, {1, 9}, {30, 4}, {5, 33}, {1, 1}}) {
     std::vector<int> seen(static_cast<std::size_t>(w) * h, 0);
