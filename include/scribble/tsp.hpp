@@ -16,9 +16,9 @@ namespace scribble {
 
 struct TourOptions {
   // Upper bound on the wall-clock seconds of the whole solve. Construction and the first local
-  // search always run to completion (a few seconds at 1M cities), and so does the join of the
-  // two halves from 50,000 cities (see threads); the kick phase stops when the budget is spent
-  // or after `max_kicks` kicks, whichever comes first.
+  // search always run to completion (~20 s at 1M cities on a 2-core machine); the kick phase
+  // stops after `max_kicks` kicks or early enough for what follows it (the join of the two
+  // halves from 50,000 cities, see threads, and the uncrossing) to end within the budget.
   double time_limit = 1.0;
   // Kicks (perturbation + local re-optimisation) of the improvement phase; -1 = as many as
   // kicks_per_point gives, or no limit (stop at time_limit only) when that is 0. The tour is a

@@ -54,6 +54,10 @@ constexpr double kLkSegmentMax = 400.0;
 // Tentative LK reversals are limited to kProbeFactor * sqrt(n) swaps (no limit below ~10^5
 // cities, where the shorter side is always smaller).
 constexpr double kProbeFactor = 25.0;
+// What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
+// kicks stop this share of the construction's measured time early to leave room for it (both
+// are O(n): ~0.5 s after ~6 s of construction at 10^6 cities on the 2-core reference machine).
+constexpr double kTailShare = 0.2;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -194,11 +198,11 @@ double first_local_search(detail::LinKernighan& search, int n, const ProgressCal
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
-// step. Stops after `max_kicks` kicks (unless < 0) or when the time since `start` exceeds
-// options.time_limit; reports progress 0.2..1. Returns the kicks made.
+// step. Stops after `max_kicks` kicks (unless < 0) or when the seconds since `start` exceed
+// `limit`; reports progress 0.2..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
-                           const std::atomic<bool>* stop = nullptr) {
+                           double limit, const std::atomic<bool>* stop = nullptr) {
   const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
@@ -209,10 +213,10 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
   std::int64_t kicks = 0;
   while (max_kicks < 0 || kicks < max_kicks) {
     const double elapsed = seconds_since(start);
-    if (elapsed >= options.time_limit) break;
+    if (elapsed >= limit) break;
     if ((kicks & 255) == 0) {
       if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
-      double f = options.time_limit > 0.0 ? elapsed / options.time_limit : 1.0;
+      double f = limit > 0.0 ? elapsed / limit : 1.0;
       if (max_kicks > 0) {
         f = std::max(f, static_cast<double>(kicks) / static_cast<double>(max_kicks));
       }
@@ -262,7 +266,8 @@ int probe_limit(int n) {
 
 void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, double eps,
                 const TourOptions& options, std::int64_t max_kicks,
-                std::chrono::steady_clock::time_point start, const std::atomic<bool>& stop) {
+                std::chrono::steady_clock::time_point start, double limit,
+                const std::atomic<bool>& stop) {
   const int m = static_cast<int>(half.cities.size());
   std::vector<Point> sub(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i) sub[i] = points[half.cities[i]];
@@ -277,7 +282,7 @@ void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, d
     return order;
   };
   if (max_kicks != 0) half.searched = in_caller_numbers(search.order());
-  half.kicks = kick_schedule(search, m, options, max_kicks, start, &stop);
+  half.kicks = kick_schedule(search, m, options, max_kicks, start, limit, &stop);
   half.order = in_caller_numbers(search.order());
 }
 
@@ -326,8 +331,8 @@ std::vector<int> join_halves(const Half& a, const Half& b, const Metric& d,
 std::vector<int> split_search(const std::vector<int>& order, const std::vector<Point>& points,
                               const Metric& d, const Candidates& candidates, double eps,
                               const TourOptions& options, std::int64_t max_kicks,
-                              std::chrono::steady_clock::time_point start, std::int64_t& kicks,
-                              double& initial_length) {
+                              std::chrono::steady_clock::time_point start, double limit,
+                              std::int64_t& kicks, double& initial_length) {
   const int n = static_cast<int>(order.size());
   std::vector<int> by_x(static_cast<std::size_t>(n));
   std::iota(by_x.begin(), by_x.end(), 0);
@@ -352,7 +357,7 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
           o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
           if (h != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
           try {
-            solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, stop);
+            solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, limit, stop);
           } catch (...) {
             stop = true;  // the other half stops too
             throw;
@@ -398,6 +403,7 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
   report_progress(options.progress, "tour", 0.05);
   const std::vector<int> greedy = detail::greedy_tour(points, d, candidates.nbr, candidates.k);
   report_progress(options.progress, "tour", 0.1);
+  const double limit = options.time_limit - kTailShare * seconds_since(start);
 
   Renumbering r = renumber(points, greedy, candidates);
   const Metric dl(d.kind(), r.points);
@@ -406,14 +412,14 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
   const double eps = smallest_gain(points, d);
   std::vector<int> order;
   if (n >= kSplitCities) {
-    order = split_search(identity, r.points, dl, candidates, eps, options, max_kicks, start,
+    order = split_search(identity, r.points, dl, candidates, eps, options, max_kicks, start, limit,
                          result.kicks, result.initial_length);
   } else {
     detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
     // Kicks draw their cities in the original numbering, so tours do not depend on it.
     search.set_kick_cities(std::move(r.inverse));
     result.initial_length = first_local_search(search, n, options.progress);
-    result.kicks = kick_schedule(search, n, options, max_kicks, start);
+    result.kicks = kick_schedule(search, n, options, max_kicks, start, limit);
     order = search.order();
   }
   for (int& c : order) c = r.label[c];

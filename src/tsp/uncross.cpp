@@ -1,10 +1,14 @@
 // Crossing-removal pass: a tour edge pair that properly crosses is replaced by its 2-opt
 // alternative, which is strictly shorter under Euclidean distance (triangle inequality). Edges
-// are bucketed in a uniform grid, so a round costs O(n) for evenly spread points.
+// are bucketed in a uniform grid: one sweep of every cell finds the crossings of the tour as
+// given; after that only the edges the 2-opt moves create are checked, each against the edges
+// in the cells it passes through, so the cost is O(n) for evenly spread points plus the moves.
 #include "tsp/uncross.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <unordered_map>
 #include <utility>
 
 namespace scribble::detail {
@@ -21,105 +25,182 @@ bool proper_cross(const Point& a, const Point& b, const Point& c, const Point& e
   return ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
 }
 
+// A square grid over the points' bounding box.
+class Grid {
+ public:
+  Grid(const std::vector<Point>& points, int side) : side_(side) {
+    double x1 = points[0].x, y1 = points[0].y;
+    x0_ = x1, y0_ = y1;
+    for (const Point& p : points) {
+      x0_ = std::min(x0_, p.x);
+      x1 = std::max(x1, p.x);
+      y0_ = std::min(y0_, p.y);
+      y1 = std::max(y1, p.y);
+    }
+    extent_ = std::max(x1 - x0_, y1 - y0_);
+    cell_ = extent_ / side * (1.0 + 1e-9);
+  }
+  double extent() const { return extent_; }
+  int cells() const { return side_ * side_; }
+
+  // Calls f(cell) for every cell the segment pq passes through or within a tiny tolerance of,
+  // column by column (a crossing point's cell is visited for both segments), until f returns
+  // true; returns whether it did.
+  template <class F>
+  bool visit(const Point& p, const Point& q, F&& f) const {
+    constexpr double kTol = 1e-7;  // in cells
+    const double ax = (p.x - x0_) / cell_, ay = (p.y - y0_) / cell_;
+    const double bx = (q.x - x0_) / cell_, by = (q.y - y0_) / cell_;
+    const double lx = std::min(ax, bx), hx = std::max(ax, bx);
+    const int c0 = clamp(lx - kTol), c1 = clamp(hx + kTol);
+    for (int gx = c0; gx <= c1; ++gx) {
+      // y range of the segment within column gx.
+      const double sx0 = std::max(lx, static_cast<double>(gx));
+      const double sx1 = std::min(hx, static_cast<double>(gx + 1));
+      double ya = ay, yb = by;
+      if (hx > lx) {
+        ya = ay + (by - ay) * ((sx0 - ax) / (bx - ax));
+        yb = ay + (by - ay) * ((sx1 - ax) / (bx - ax));
+      }
+      const int r0 = clamp(std::min(ya, yb) - kTol), r1 = clamp(std::max(ya, yb) + kTol);
+      for (int gy = r0; gy <= r1; ++gy) {
+        if (f(gy * side_ + gx)) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  int clamp(double v) const { return std::clamp(static_cast<int>(v), 0, side_ - 1); }
+  int side_;
+  double x0_, y0_, extent_, cell_;
+};
+
+struct Box {
+  double x0, x1, y0, y1;
+  int edge;
+};
+
+Box box_of(const Point& a, const Point& b, int edge) {
+  return {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), edge};
+}
+
+bool overlap(const Box& u, const Box& v) {
+  return u.x0 <= v.x1 && v.x0 <= u.x1 && u.y0 <= v.y1 && v.y0 <= u.y1;
+}
+
 }  // namespace
 
 void uncross(const std::vector<Point>& points, ArrayTour& tour) {
   const int n = tour.size();
   if (n < 4) return;
-  double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
-  for (const Point& p : points) {
-    x0 = std::min(x0, p.x);
-    x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y);
-    y1 = std::max(y1, p.y);
-  }
-  const double extent = std::max(x1 - x0, y1 - y0);
-  if (!(extent > 0.0)) return;
-  const int side = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n) / 2.0)), 1, 4096);
-  const double cell = extent / side * (1.0 + 1e-9);
-  const double tol = 1e-7;  // in cells: cells the segment passes within tol of are included
-  auto cell_of = [&](double v) { return std::clamp(static_cast<int>(v), 0, side - 1); };
-  std::vector<int> start(static_cast<std::size_t>(side) * side + 1);
-  std::vector<int> edges;
-  std::vector<int> cells;
-  for (int round = 0; round < 1000; ++round) {  // each 2-opt shortens: terminates anyway
-    // Every grid cell each edge (c, next(c)) passes through, column by column: a crossing
-    // point's cell is registered by both edges. Bucketed by cell (counting sort).
-    cells.clear();
-    std::vector<int> cell_edge;
+  const Grid grid(points, std::clamp(static_cast<int>(std::sqrt(n / 2.0)), 1, 4096));
+  if (!(grid.extent() > 0.0)) return;
+
+  // Every edge ever in the tour, by its end cities; the first n are the tour's as given (edge c
+  // leaves city c). An edge is current while its ends are tour neighbours: a reversal turns the
+  // edges inside the reversed path around, so an edge is found again by its ends.
+  std::vector<std::array<int, 2>> edge(static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) edge[c] = {c, tour.next(c)};
+  // The given edges by cell (counting sort), then the created ones, by cell, on the side.
+  std::vector<int> start(static_cast<std::size_t>(grid.cells()) + 1, 0);
+  std::vector<int> in_cell;
+  {
+    std::vector<int> cell_of, edge_of;
     for (int c = 0; c < n; ++c) {
-      const Point& p = points[c];
-      const Point& q = points[tour.next(c)];
-      const double ax = (p.x - x0) / cell, ay = (p.y - y0) / cell;
-      const double bx = (q.x - x0) / cell, by = (q.y - y0) / cell;
-      const double lx = std::min(ax, bx), hx = std::max(ax, bx);
-      const int c0 = cell_of(lx - tol), c1 = cell_of(hx + tol);
-      for (int gx = c0; gx <= c1; ++gx) {
-        // y range of the segment within column gx.
-        const double sx0 = std::max(lx, static_cast<double>(gx));
-        const double sx1 = std::min(hx, static_cast<double>(gx + 1));
-        double ya = ay, yb = by;
-        if (hx > lx) {
-          ya = ay + (by - ay) * ((sx0 - ax) / (bx - ax));
-          yb = ay + (by - ay) * ((sx1 - ax) / (bx - ax));
-        }
-        const int r0 = cell_of(std::min(ya, yb) - tol), r1 = cell_of(std::max(ya, yb) + tol);
-        for (int gy = r0; gy <= r1; ++gy) {
-          cells.push_back(gy * side + gx);
-          cell_edge.push_back(c);
-        }
-      }
-    }
-    std::fill(start.begin(), start.end(), 0);
-    for (int g : cells) ++start[static_cast<std::size_t>(g) + 1];
-    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
-    edges.assign(cells.size(), 0);
-    {
-      std::vector<int> fill(start.begin(), start.end() - 1);
-      for (std::size_t i = 0; i < cells.size(); ++i) edges[fill[cells[i]]++] = cell_edge[i];
-    }
-    std::vector<std::pair<int, int>> crossings;
-    struct Box {
-      double x0, x1, y0, y1;
-      int c;
-    };
-    std::vector<Box> boxes;
-    for (int g = 0; g < side * side; ++g) {
-      const int lo = start[g], hi = start[g + 1];
-      if (hi - lo < 2) continue;
-      // Sweep the cell's edges by x extent: only overlapping boxes are tested.
-      boxes.clear();
-      for (int i = lo; i < hi; ++i) {
-        const int c = edges[i];
-        const Point& a = points[c];
-        const Point& b = points[tour.next(c)];
-        boxes.push_back(
-            {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), c});
-      }
-      std::sort(boxes.begin(), boxes.end(), [](const Box& u, const Box& v) {
-        return u.x0 < v.x0 || (u.x0 == v.x0 && u.c < v.c);
+      grid.visit(points[c], points[edge[c][1]], [&](int g) {
+        cell_of.push_back(g);
+        edge_of.push_back(c);
+        return false;
       });
-      for (std::size_t i = 0; i < boxes.size(); ++i) {
-        for (std::size_t j = i + 1; j < boxes.size() && boxes[j].x0 <= boxes[i].x1; ++j) {
-          if (boxes[j].y0 > boxes[i].y1 || boxes[i].y0 > boxes[j].y1) continue;
-          const int a = boxes[i].c, c = boxes[j].c;
-          const int b = tour.next(a), e = tour.next(c);
-          if (b == c || e == a) continue;
-          if (proper_cross(points[a], points[b], points[c], points[e])) {
-            crossings.emplace_back(std::min(a, c), std::max(a, c));
-          }
+    }
+    for (int g : cell_of) ++start[static_cast<std::size_t>(g) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    in_cell.resize(cell_of.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < cell_of.size(); ++i) in_cell[fill[cell_of[i]]++] = edge_of[i];
+  }
+  std::unordered_map<int, std::vector<int>> created_in_cell;
+
+  // Orients edge {u, v} as the tour runs (u first); false if it is no longer a tour edge.
+  const auto current = [&](int& u, int& v) {
+    if (tour.next(v) == u) std::swap(u, v);
+    return tour.next(u) == v;
+  };
+  std::vector<int> unchecked;  // created edges, to be checked against their cells
+  // The 2-opt move of edges i and j if both are current and cross: a b .. c e -> a c .. b e.
+  const auto untangle = [&](int i, int j) {
+    auto [a, b] = edge[i];
+    auto [c, e] = edge[j];
+    if (!current(a, b) || !current(c, e) || b == c || e == a) return false;
+    if (!proper_cross(points[a], points[b], points[c], points[e])) return false;
+    tour.reverse(b, c);
+    for (const std::array<int, 2> made : {std::array<int, 2>{a, c}, std::array<int, 2>{b, e}}) {
+      const int id = static_cast<int>(edge.size());
+      edge.push_back(made);
+      grid.visit(points[made[0]], points[made[1]], [&](int g) {
+        created_in_cell[g].push_back(id);
+        return false;
+      });
+      unchecked.push_back(id);
+    }
+    return true;
+  };
+
+  // The sweep: every pair of the given edges that shares a cell and whose boxes overlap (boxes
+  // sorted by x), in the order of their first city.
+  std::vector<std::pair<int, int>> crossings;
+  std::vector<Box> boxes;
+  for (int g = 0; g < grid.cells(); ++g) {
+    const int lo = start[g], hi = start[g + 1];
+    if (hi - lo < 2) continue;
+    boxes.clear();
+    for (int i = lo; i < hi; ++i) {
+      const int c = in_cell[i];
+      boxes.push_back(box_of(points[c], points[edge[c][1]], c));
+    }
+    std::sort(boxes.begin(), boxes.end(), [](const Box& u, const Box& v) {
+      return u.x0 < v.x0 || (u.x0 == v.x0 && u.edge < v.edge);
+    });
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      for (std::size_t j = i + 1; j < boxes.size() && boxes[j].x0 <= boxes[i].x1; ++j) {
+        if (!overlap(boxes[i], boxes[j])) continue;
+        const int a = boxes[i].edge, c = boxes[j].edge;
+        const int b = edge[a][1], e = edge[c][1];
+        if (b != c && e != a && proper_cross(points[a], points[b], points[c], points[e])) {
+          crossings.emplace_back(std::min(a, c), std::max(a, c));
         }
       }
     }
-    if (crossings.empty()) return;
-    std::sort(crossings.begin(), crossings.end());
-    crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
-    for (const auto& [a, c] : crossings) {
-      const int b = tour.next(a), e = tour.next(c);
-      if (b == c || e == a || !proper_cross(points[a], points[b], points[c], points[e])) continue;
-      // a b .. c e -> a c .. b e
-      tour.reverse(b, c);
-    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+  for (const auto& [i, j] : crossings) untangle(i, j);
+
+  // Each created edge against every edge in its cells. A crossing left at the end would need
+  // two current edges of which the later-made one was checked while the other was current.
+  while (!unchecked.empty()) {
+    const int i = unchecked.back();
+    unchecked.pop_back();
+    auto [a, b] = edge[i];
+    if (!current(a, b)) continue;
+    const Box bi = box_of(points[a], points[b], i);
+    grid.visit(points[a], points[b], [&](int g) {
+      const auto hit = [&](int j) {
+        return j != i && overlap(bi, box_of(points[edge[j][0]], points[edge[j][1]], j)) &&
+               untangle(i, j);
+      };
+      for (int s = start[g]; s < start[g + 1]; ++s) {
+        if (hit(in_cell[s])) return true;
+      }
+      const auto made = created_in_cell.find(g);
+      if (made == created_in_cell.end()) return false;
+      // untangle appends to these lists: index, and stop at the first move.
+      for (std::size_t s = 0; s < made->second.size(); ++s) {
+        if (hit(made->second[s])) return true;
+      }
+      return false;
+    });
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 #include "support/synthetic.hpp"
@@ -120,6 +121,24 @@ TEST(Uncross, RemovesEveryCrossingOfAGreedyTour) {
     EXPECT_EQ(proper_crossings(p, fixed), 0);
     EXPECT_LT(closed_length(d, fixed), closed_length(d, order));
   }
+}
+
+// A random order crosses itself everywhere: long edges through many cells, and each 2-opt move
+// makes edges that cross others again.
+TEST(Uncross, RemovesEveryCrossingOfARandomOrder) {
+  const auto p = random_points(1500, 3);
+  std::vector<int> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 rng(5);
+  std::shuffle(order.begin(), order.end(), rng);
+  ASSERT_GT(proper_crossings(p, order), 10000);
+  ArrayTour tour(order);
+  uncross(p, tour);
+  const auto fixed = tour.order();
+  std::vector<int> sorted = fixed;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
+  EXPECT_EQ(proper_crossings(p, fixed), 0);
 }
 
 TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
