@@ -45,8 +45,14 @@ bool solve_laplacian(Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, d
                      int threads, Eigen::VectorXd& x) {
   const int n = static_cast<int>(a.rows());
   {
+    // b sums to ~0, not 0 (the cell integrals round): its mean is outside A's range and sets a
+    // floor under the reachable residual, which the final solve's tight CG hit (then LDL^T:
+    // 2.3 s serial at 287,000 points). Without it, the same x up to that floor.
+    const Eigen::VectorXd centred = b.array() - b.mean();
     const Multigrid multigrid(a, threads);
-    if (solve_pcg(a, multigrid, b, cg_tolerance, kMaxPcgIterations, x).converged) return true;
+    if (solve_pcg(a, multigrid, centred, cg_tolerance, kMaxPcgIterations, x).converged) {
+      return true;
+    }
   }
   int pin = 0;
   for (int i = 1; i < n; ++i) {
