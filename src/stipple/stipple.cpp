@@ -152,7 +152,7 @@ void run_cccvt(const CellIntegrator& integ, const StippleOptions& o, std::vector
       weights.swap(trial);
     } else if (smallest > kResolveFromStep * target) {
       weights.swap(trial);
-      solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps, true);
+      solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps, /*evaluated=*/true);
     } else {
       solve(kLloydTolerance, kLloydCgTolerance, kLloydNewtonSteps);
     }

@@ -365,8 +365,8 @@ TEST(StippleCells, NewtonFromCellsAtHandIsTheSameSolve) {
   detail::CellEvaluation fresh_eval, reused_eval;
   const auto a = detail::solve_weights(integ, sites, fresh, target, 1e-3, 1e-4, 20, fresh_eval);
   detail::evaluate_cells(integ, sites, reused, true, reused_eval);
-  const auto b =
-      detail::solve_weights(integ, sites, reused, target, 1e-3, 1e-4, 20, reused_eval, true);
+  const auto b = detail::solve_weights(integ, sites, reused, target, 1e-3, 1e-4, 20, reused_eval,
+                                       /*evaluated=*/true);
   EXPECT_GE(a.steps, 1);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.evaluations, b.evaluations + 1);
