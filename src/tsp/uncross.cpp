@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 #include <utility>
 
@@ -128,13 +129,17 @@ void uncross(const std::vector<Point>& points, ArrayTour& tour) {
     return tour.next(u) == v;
   };
   std::vector<int> unchecked;  // created edges, to be checked against their cells
+  // Each move shortens the tour, so the moves end; the cap only guards against orientation
+  // tests that round inconsistently on nearly collinear points (never reached in tests).
+  std::int64_t moves_left = 100 * static_cast<std::int64_t>(n) + 1000;
   // The 2-opt move of edges i and j if both are current and cross: a b .. c e -> a c .. b e.
   const auto untangle = [&](int i, int j) {
     auto [a, b] = edge[i];
     auto [c, e] = edge[j];
-    if (!current(a, b) || !current(c, e) || b == c || e == a) return false;
+    if (moves_left == 0 || !current(a, b) || !current(c, e) || b == c || e == a) return false;
     if (!proper_cross(points[a], points[b], points[c], points[e])) return false;
     tour.reverse(b, c);
+    --moves_left;
     for (const std::array<int, 2> made : {std::array<int, 2>{a, c}, std::array<int, 2>{b, e}}) {
       const int id = static_cast<int>(edge.size());
       edge.push_back(made);
