@@ -56,7 +56,7 @@ constexpr double kLkSegmentMax = 400.0;
 constexpr double kProbeFactor = 25.0;
 // What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
 // kicks stop this share of the construction's measured time early to leave room for it (both
-// are O(n): ~0.5 s after ~6 s of construction at 10^6 cities on the 2-core reference machine).
+// are O(n): 0.5-1 s after 6-9 s of construction at 10^6 cities on the 2-core reference machine).
 constexpr double kTailShare = 0.2;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
