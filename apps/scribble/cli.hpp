@@ -73,6 +73,9 @@ std::string positive_integer(const std::string& text);
 void add_seed_option(CLI::App& cmd, std::uint64_t& seed, const std::string& help);
 // --threads for StippleOptions::threads.
 void add_threads_option(CLI::App& cmd, int& threads);
+// Help texts of the tsp style's --kicks and --time, with ConnectOptions' defaults.
+std::string kicks_default_help();
+std::string tour_time_default_help();
 // --tone-space into `tone_space` (empty: not given); `more` follows the help text's default.
 void add_tone_space_option(CLI::App& cmd, std::string& tone_space, const std::string& more);
 // The tone space such a flag names; nullopt when it was not given.

@@ -148,6 +148,23 @@ void add_threads_option(CLI::App& cmd, int& threads) {
                  "depend on it)");
 }
 
+std::string kicks_default_help() {
+  const TourOptions t = ConnectOptions{}.tour;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "improvement kicks (default %g per point, at most %lld; the tour then depends "
+                "only on the input and seed)",
+                t.kicks_per_point, static_cast<long long>(kMaxKicksFromPoints));
+  return text;
+}
+
+std::string tour_time_default_help() {
+  char text[100];
+  std::snprintf(text, sizeof text, "cap on the tour's seconds (default %g)",
+                ConnectOptions{}.tour.time_limit);
+  return text;
+}
+
 void finish_stdout() {
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0) {

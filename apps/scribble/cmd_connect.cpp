@@ -30,7 +30,7 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string input = "-", output, style = "delaunay", format;
     std::vector<double> bbox;
-    double line_width = -1.0, time = 30.0;
+    double line_width = -1.0, time = ConnectOptions{}.tour.time_limit;
     PlotArgs plot;
     std::int64_t kicks = -1;
     std::uint64_t seed = 1;
@@ -46,8 +46,8 @@ Runner add_connect_command(CLI::App& app, const GlobalOptions& global) {
                   "Output format instead of the extension's: svg, eps (default with -o -), pdf, "
                   "png, hpgl, gcode");
   cmd->add_option("--line-width", args->line_width, "Line width in point-file units");
-  cmd->add_option("--kicks", args->kicks, "TSP: improvement kicks (default 2 per point)");
-  cmd->add_option("--time", args->time, "TSP: cap on the tour's seconds (default 30)");
+  cmd->add_option("--kicks", args->kicks, "TSP: " + kicks_default_help());
+  cmd->add_option("--time", args->time, "TSP: " + tour_time_default_help());
   add_seed_option(*cmd, args->seed, "Random seed (default 1)");
   add_plot_options(*cmd, args->plot);
   return [cmd, args, &global] {

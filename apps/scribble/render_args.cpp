@@ -20,11 +20,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
                      std::to_string(StippleOptions{}.max_iterations) + ")");
   add_seed_option(cmd, a.render.stipple.seed, "Random seed (default 1)");
   add_threads_option(cmd, a.render.stipple.threads);
-  cmd.add_option("--kicks", a.render.connect.tour.max_kicks,
-                 "TSP: improvement kicks (default 2 per point; the tour then depends only on "
-                 "the input and seed)");
-  cmd.add_option("--time", a.render.connect.tour.time_limit,
-                 "TSP: cap on the tour's seconds (default 30)");
+  cmd.add_option("--kicks", a.render.connect.tour.max_kicks, "TSP: " + kicks_default_help());
+  cmd.add_option("--time", a.render.connect.tour.time_limit, "TSP: " + tour_time_default_help());
   cmd.add_option("--line-width", a.render.ink.fixed_width,
                  "Fix the line width (pixels) instead of equal ink; the ink ratio is reported");
   cmd.add_flag("--no-compensate", a.no_compensate,

@@ -26,8 +26,9 @@ struct TourOptions {
   // results that do not depend on the machine.
   std::int64_t max_kicks = -1;
   // Used when max_kicks is -1 and this is > 0: the solve makes kicks_per_point * n kicks (n =
-  // points.size(), duplicates included), so the tour does not depend on the machine's speed and
-  // time_limit is only a cap. In [0, 1e6]; 0 = no count from the points.
+  // points.size(), duplicates included), at most kMaxKicksFromPoints, so the tour does not
+  // depend on the machine's speed and time_limit is only a cap. In [0, 1e6]; 0 = no count from
+  // the points.
   double kicks_per_point = 0.0;
   std::uint64_t seed = 1;
   // Worker threads (0 = one per core): from 50,000 cities the first local search and the kicks
@@ -36,6 +37,15 @@ struct TourOptions {
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;
 };
+
+// The most kicks kicks_per_point asks for: 8-11 s of kicks on a 2-core machine at any n; at
+// 287,000 cities they shorten the tour by ~0.28 %, and twice as many by only 0.08 % more
+// (docs/tsp.md, "Kicks from the point count"). An explicit max_kicks is not capped.
+inline constexpr std::int64_t kMaxKicksFromPoints = 150'000;
+
+// The kicks a solve of `points` points makes unless time_limit ends it first: max_kicks, else
+// kicks_per_point * points up to kMaxKicksFromPoints; -1 when only time_limit ends the kicks.
+std::int64_t kick_count(const TourOptions& options, std::size_t points);
 
 // Default options with a different time limit and kicks per point (for option structs that
 // embed TourOptions).

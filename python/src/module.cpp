@@ -2,6 +2,7 @@
 // its keywords into the library's options, calls the library with the GIL released, and
 // converts the result; nothing is computed here that the library does not compute for the CLI.
 #include <cmath>
+#include <string>
 
 #include "binding.hpp"
 #include "scribble/connect.hpp"
@@ -242,11 +243,14 @@ PYBIND11_MODULE(_scribble, m) {
         "Equal-ink stipples: an (n, 2) float64 array of x, y in pixels. Keywords as the CLI's "
         "`stipple`: points=10000, method='cccvt', iterations=20, seed=1, threads=0, "
         "preprocess=False, contrast, exponent, tone_space='linear', progress.");
+  static const std::string connect_doc =
+      "Connects (n, 2) points inside the frame [0, width] x [0, height] (default: their "
+      "extent) into a Drawing. Keywords: style='delaunay', time=" +
+      py::str(py::float_(ConnectOptions{}.tour.time_limit)).cast<std::string>() +
+      ", kicks, seed (tsp), line_width (fixed) or ink (pixels^2, e.g. darkness(image).sum(): "
+      "the line width for equal ink), compensate, progress.";
   m.def("connect", &connect_points, "points"_a, "width"_a = py::none(), "height"_a = py::none(),
-        "Connects (n, 2) points inside the frame [0, width] x [0, height] (default: their "
-        "extent) into a Drawing. Keywords: style='delaunay', time=30, kicks, seed (tsp), "
-        "line_width (fixed) or ink (pixels^2, e.g. darkness(image).sum(): the line width for "
-        "equal ink), compensate, progress.");
+        connect_doc.c_str());
   m.def("tsp", &tsp_points, "points"_a,
         "A closed tour through (n, 2) points: a permutation of 0..n-1 (int64). Keywords: "
         "time=1 (seconds), kicks=-1 (a count makes it machine-independent), seed=1, progress.");

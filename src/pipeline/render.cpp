@@ -202,26 +202,39 @@ struct Job {
   const Image& image;
   const DensityMap& dark;
   detail::JobProgress progress;
-  double final_tour_cost = 0.0;  // per point, of the tour that follows the renders (if any)
   // The tour asked for, when the renders that are only measured use quick ones (else null);
   // `toured` once the render kept already has it.
   const TourOptions* final_tour = nullptr;
   bool toured = false;
 };
 
-// Relative cost of one render's stages per point, for the job's progress: stippling 1; a tour
-// with its kicks (2 per point) ~0.8, its construction and first local search alone ~0.15
-// (both measured at 160,000 points); the other styles' nets ~0.05 and a density division ~0.3
-// (estimates: they are small next to the stippling).
-constexpr double kFullTourCost = 0.8;
+// Relative cost of one render's stages, for the job's progress: stippling 1 per point; a
+// tour's construction and first local search ~0.15 per point, each kick ~0.33 (both measured
+// at 160,000 points; a tour ended by its time limit only is counted as 2 kicks per point); the
+// other styles' nets ~0.05 per point and a density division ~0.3 (estimates: they are small
+// next to the stippling).
 constexpr double kQuickTourCost = 0.15;
+constexpr double kKickCost = 0.33;
+constexpr double kTimedKicksPerPoint = 2.0;
 
-double connect_cost(const RenderOptions& o) {
+double tour_cost(const TourOptions& tour, double count) {
+  const std::int64_t kicks = kick_count(tour, static_cast<std::size_t>(count));
+  const double counted = kicks < 0 ? kTimedKicksPerPoint * count : static_cast<double>(kicks);
+  return count * kQuickTourCost + kKickCost * counted;
+}
+
+// Of connecting `count` points.
+double connect_cost(const RenderOptions& o, double count) {
   const Style style = o.connect.style;
   if (style_info(style).family == StyleFamily::kDensityDivision) return 0.0;
   if (style == Style::kStipples) return 0.0;
-  if (style != Style::kTsp) return 0.05;
-  return o.connect.tour.max_kicks == 0 ? kQuickTourCost : kFullTourCost;
+  if (style != Style::kTsp) return 0.05 * count;
+  return tour_cost(o.connect.tour, count);
+}
+
+// Of the tour that follows the renders, if any.
+double final_tour_cost(const Job& job, double count) {
+  return job.final_tour != nullptr ? tour_cost(*job.final_tour, count) : 0.0;
 }
 
 // A CCCVT costs about max_iterations + 10 power diagrams (stipple.hpp).
@@ -231,7 +244,7 @@ double stipple_cost(const StippleOptions& o) {
 
 double render_cost(const RenderOptions& o, double count) {
   const bool divided = style_info(o.connect.style).family == StyleFamily::kDensityDivision;
-  return count * ((divided ? 0.3 : stipple_cost(o.stipple)) + connect_cost(o));
+  return count * (divided ? 0.3 : stipple_cost(o.stipple)) + connect_cost(o, count);
 }
 
 // `options` resolved by render(): the style's pre-processing default, the ink target and the
@@ -239,7 +252,7 @@ double render_cost(const RenderOptions& o, double count) {
 RenderResult render_once(Job& job, const DensityMap& density, const RenderOptions& options,
                          int count) {
   const double cost = render_cost(options, count);
-  job.progress.begin(cost, count, 1.0 - count * connect_cost(options) / cost);
+  job.progress.begin(cost, count, 1.0 - connect_cost(options, count) / cost);
   const Image& image = job.image;
   const DensityMap& dark = job.dark;
   RenderResult result;
@@ -435,7 +448,7 @@ RenderResult full_size_render(Job& job, RenderOptions full, int passes, Calibrat
   }
   if (job.final_tour != nullptr) {
     // The plan counted a quick tour here and the final tour after it.
-    job.progress.expect(-full.stipple.count * connect_cost(full));
+    job.progress.expect(-connect_cost(full, full.stipple.count));
     full.connect.tour = *job.final_tour;
     job.toured = true;
   }
@@ -449,7 +462,7 @@ bool quick_tours(const RenderOptions& o) {
 }
 
 RenderResult toured(Job& job, RenderResult r, RenderOptions options) {
-  job.progress.begin(r.count * connect_cost(options), r.count, 0.0);
+  job.progress.begin(connect_cost(options, r.count), r.count, 0.0);
   set_stage_progress(options, job.progress.stages(" final"));
   r.drawing = connect(r.stipples.points, job.image.width, job.image.height, options.connect);
   r.ink = apply_equal_ink(r.drawing, options.ink);
@@ -480,7 +493,7 @@ RenderResult best_render(Job& job, RenderOptions opts) {
     opts.stipple.count = static_cast<int>(std::lround(n));
     job.progress.expect(-kPenRestGuess * estimate);
   }
-  job.progress.expect(n * job.final_tour_cost);
+  job.progress.expect(final_tour_cost(job, n));
   const double reduction = n / kCoarsePoints;
   if (reduction < (pen ? kMinPenReduction : kMinReduction) || (passes == 0 && !pen)) {
     job.progress.expect((passes + 1) * render_cost(opts, n));
@@ -502,7 +515,8 @@ RenderResult best_render(Job& job, RenderOptions opts) {
     full.stipple.count =
         static_cast<int>(std::lround(std::clamp(solved * reduction, 1.0, kMaxPenPoints)));
     const double more = full.stipple.count - n;  // the plan counted n points
-    job.progress.expect(full_size_cost(opts, more, full_passes) + more * job.final_tour_cost);
+    job.progress.expect(full_size_cost(opts, more, full_passes) +
+                        final_tour_cost(job, full.stipple.count) - final_tour_cost(job, n));
   }
   return full_size_render(job, full, full_passes, cal);
 }
@@ -517,7 +531,6 @@ RenderResult measured_render(Job& job, const RenderOptions& opts) {
   if (!measured || !quick_tours(opts)) return best_render(job, opts);
   RenderOptions quick = opts;
   quick.connect.tour.max_kicks = 0;
-  job.final_tour_cost = connect_cost(opts);
   job.final_tour = &opts.connect.tour;
   RenderResult r = best_render(job, quick);
   return job.toured ? r : toured(job, std::move(r), opts);

@@ -433,13 +433,6 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
 
 // ---- The solver --------------------------------------------------------------------------
 
-// The kick count: max_kicks, else kicks_per_point * (all points, duplicates included), else -1
-// (no limit).
-std::int64_t kick_budget(const TourOptions& options, std::size_t points) {
-  if (options.max_kicks >= 0 || !(options.kicks_per_point > 0.0)) return options.max_kicks;
-  return static_cast<std::int64_t>(options.kicks_per_point * static_cast<double>(points));
-}
-
 // Validates, merges duplicate points, solves the distinct ones (exactly up to
 // kExactMaxCities, else by chained_lin_kernighan) and visits each duplicate after its first.
 TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptions& options) {
@@ -465,7 +458,7 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
     result.initial_length = detail::closed_length(d, order);
   } else {
     order =
-        chained_lin_kernighan(points, d, options, kick_budget(options, all.size()), start, result);
+        chained_lin_kernighan(points, d, options, kick_count(options, all.size()), start, result);
   }
 
   result.order.reserve(all.size());
@@ -482,6 +475,12 @@ TourResult solve(const std::vector<Point>& all, MetricKind kind, const TourOptio
 }
 
 }  // namespace
+
+std::int64_t kick_count(const TourOptions& options, std::size_t points) {
+  if (options.max_kicks >= 0 || !(options.kicks_per_point > 0.0)) return options.max_kicks;
+  const double kicks = options.kicks_per_point * static_cast<double>(points);
+  return static_cast<std::int64_t>(std::min(kicks, static_cast<double>(kMaxKicksFromPoints)));
+}
 
 TourResult solve_tour_result(const std::vector<Point>& points, const TourOptions& options) {
   return solve(points, MetricKind::euclid, options);

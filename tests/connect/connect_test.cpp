@@ -187,8 +187,9 @@ TEST(ConnectTest, DegenerateInputs) {
   EXPECT_EQ(segments_of(dup).size(), 3u);
 }
 
-// The tsp style's tour makes 2 kicks per point by default (TourOptions::kicks_per_point), so
-// it does not depend on the machine's speed; an explicit max_kicks wins.
+// The tsp style's tour makes 2 kicks per point by default (TourOptions::kicks_per_point, at
+// most kMaxKicksFromPoints), so it does not depend on the machine's speed; an explicit
+// max_kicks wins.
 TEST(ConnectTest, TspMakesTwoKicksPerPoint) {
   const auto p = random_points(200, 5, 100.0, 80.0);
   ConnectOptions o;

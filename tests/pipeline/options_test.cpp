@@ -150,7 +150,7 @@ TEST(RenderOptions, CoarseToFineTheKeptRenderGetsTheTourAskedFor) {
   o.stipple.count = 30000;
   o.stipple.max_iterations = 4;
   o.calibration.passes = 1;
-  // The kick count ends the tour, not the 30 s cap (under ASan on a loaded machine the kicks
+  // The kick count ends the tour, not the time cap (under ASan on a loaded machine the kicks
   // can take longer, and then the tour would depend on the clock).
   o.connect.tour.time_limit = 1e4;
   std::vector<std::string> stages;

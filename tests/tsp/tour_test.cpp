@@ -193,7 +193,8 @@ TEST(Tour, DeterministicForSeedAndKicks) {
   EXPECT_EQ(r.order, solve_tour(q, fixed_kicks(r.kicks, 5))) << r.kicks << " kicks";
 }
 
-// kicks_per_point counts the points given (duplicates too) and yields to max_kicks.
+// kicks_per_point counts the points given (duplicates too), up to kMaxKicksFromPoints, and
+// yields to max_kicks (which is not capped).
 TEST(Tour, KicksPerPoint) {
   auto p = random_points(300, 12);
   p.push_back(p[7]);  // a duplicate counts
@@ -205,6 +206,11 @@ TEST(Tour, KicksPerPoint) {
   o.max_kicks = 100;
   EXPECT_EQ(solve_tour_result(p, o).kicks, 100);
   EXPECT_EQ(TourOptions().kicks_per_point, 0.0);  // scribble tsp: the time budget only
+  o.max_kicks = -1;
+  o.kicks_per_point = 1e6;
+  EXPECT_EQ(solve_tour_result(p, o).kicks, kMaxKicksFromPoints);
+  o.max_kicks = kMaxKicksFromPoints + 1;
+  EXPECT_EQ(solve_tour_result(p, o).kicks, kMaxKicksFromPoints + 1);
 }
 
 TEST(Tour, ProgressAndCancellation) {
