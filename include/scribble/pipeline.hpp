@@ -56,13 +56,15 @@ struct CalibrationOptions {
 };
 
 // The whole job's options: each stage's own, composed. render() resolves what depends on
-// another stage once (the pre-processing default, the ink target, the pen in pixels, the
-// progress callback) and leaves everything else as given.
+// another stage once (the pre-processing default, the Voronoi balance by style, the ink target,
+// the pen in pixels, the progress callback) and leaves everything else as given.
 struct RenderOptions {
   // The paper's pre-processing; unset: the style's default (StyleInfo::preprocess).
   std::optional<bool> preprocess;
   PreprocessOptions preprocessing;
   // stipple.count: the points (with a pen, the first guess); 5000 for a whole render.
+  // stipple.balance_passes applies to the styles with StyleInfo::voronoi_balance; the others
+  // are stippled without the Voronoi balance.
   StippleOptions stipple = [] {
     StippleOptions o;
     o.count = 5000;

@@ -42,6 +42,12 @@ struct StyleInfo {
   double ink_exponent;
   bool one_stroke;  // the whole drawing is one closed stroke
   bool preprocess;  // the paper's pre-processing is on by default (line styles)
+  // render() stipples with the Voronoi balance (StippleOptions::balance_passes), which makes
+  // the ordinary Voronoi cells hold equal ink at a small cost in regularity. Off for tsp and
+  // mst: without it their tone is closer (camera, 5,000 points, 2 calibration passes: tsp
+  // MAE(2h) 0.0120 -> 0.0079; docs/pipeline.md, "Kicks by count, Voronoi balance by style").
+  // Off for the rd styles, which do not stipple.
+  bool voronoi_balance;
 };
 
 // Every style, in the order of the enum.

@@ -11,20 +11,20 @@ namespace {
 
 using F = StyleFamily;
 constexpr std::array<StyleInfo, 13> kStyles{{
-    // style, name, family, ink exponent, one stroke, pre-processed by default
-    {Style::kStipples, "stipples", F::kDots, 1.0, false, false},
-    {Style::kTsp, "tsp", F::kPointGraph, 0.5, true, true},
-    {Style::kMst, "mst", F::kPointGraph, 0.5, false, true},
-    {Style::kDelaunay, "delaunay", F::kPointGraph, 0.5, false, true},
-    {Style::kVoronoi, "voronoi", F::kPointGraph, 0.5, false, true},
-    {Style::kCubes, "cubes", F::kPointGraph, 0.5, false, true},
-    {Style::kOrganic, "organic", F::kPointGraph, 0.5, false, true},
-    {Style::kCubesEven, "cubes-even", F::kPointGraph, 0.5, false, true},
-    {Style::kRdEdges, "rd-edges", F::kDensityDivision, 0.5, false, true},
-    {Style::kRdTree, "rd-tree", F::kDensityDivision, 0.5, false, true},
-    {Style::kRdMaze, "rd-maze", F::kDensityDivision, 0.5, false, true},
-    {Style::kRdLoop, "rd-loop", F::kDensityDivision, 0.5, true, true},
-    {Style::kRdLoopRound, "rd-loop-round", F::kDensityDivision, 0.5, true, true},
+    // style, name, family, ink exponent, one stroke, pre-processed by default, Voronoi balance
+    {Style::kStipples, "stipples", F::kDots, 1.0, false, false, true},
+    {Style::kTsp, "tsp", F::kPointGraph, 0.5, true, true, false},
+    {Style::kMst, "mst", F::kPointGraph, 0.5, false, true, false},
+    {Style::kDelaunay, "delaunay", F::kPointGraph, 0.5, false, true, true},
+    {Style::kVoronoi, "voronoi", F::kPointGraph, 0.5, false, true, true},
+    {Style::kCubes, "cubes", F::kPointGraph, 0.5, false, true, true},
+    {Style::kOrganic, "organic", F::kPointGraph, 0.5, false, true, true},
+    {Style::kCubesEven, "cubes-even", F::kPointGraph, 0.5, false, true, true},
+    {Style::kRdEdges, "rd-edges", F::kDensityDivision, 0.5, false, true, false},
+    {Style::kRdTree, "rd-tree", F::kDensityDivision, 0.5, false, true, false},
+    {Style::kRdMaze, "rd-maze", F::kDensityDivision, 0.5, false, true, false},
+    {Style::kRdLoop, "rd-loop", F::kDensityDivision, 0.5, true, true, false},
+    {Style::kRdLoopRound, "rd-loop-round", F::kDensityDivision, 0.5, true, true, false},
 }};
 
 constexpr bool in_enum_order() {

@@ -247,7 +247,7 @@ double render_cost(const RenderOptions& o, double count) {
   return count * (divided ? 0.3 : stipple_cost(o.stipple)) + connect_cost(o, count);
 }
 
-// `options` resolved by render(): the style's pre-processing default, the ink target and the
+// `options` resolved by render(): the style's pre-processing and balance, the ink target and the
 // pen in pixels (ink.fixed_width) are set, and so is every stage's progress callback.
 RenderResult render_once(Job& job, const DensityMap& density, const RenderOptions& options,
                          int count) {
@@ -337,6 +337,7 @@ RenderOptions resolved(const RenderOptions& options, const Image& image) {
   RenderOptions o = options;
   const Style style = o.connect.style;
   o.preprocess = o.preprocess.value_or(style_info(style).preprocess);
+  if (!style_info(style).voronoi_balance) o.stipple.balance_passes = 0;
   if (o.plot.pen_width_mm > 0.0) {
     const bool dots = style_info(style).family == StyleFamily::kDots;
     const double mm = dots && o.plot.dot_size_mm > 0.0 ? o.plot.dot_size_mm : o.plot.pen_width_mm;

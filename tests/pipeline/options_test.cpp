@@ -72,6 +72,28 @@ TEST(RenderOptions, ThePenAndThePageAreResolvedOnce) {
               1e-6 * r.plot.after.drawn_length);
 }
 
+// The Voronoi balance is the style's (StyleInfo::voronoi_balance): the nets' and the stipples'
+// ordinary Voronoi cells hold equal ink, the tsp and mst points are the plain CCCVT's, whose
+// power cells do (their Voronoi cells differ by a few per cent).
+TEST(RenderOptions, TheVoronoiBalanceIsTheStyles) {
+  const Image image = test::ramp_image(200, 200, 0.1, 0.9);
+  for (const Style style : {Style::kTsp, Style::kMst, Style::kDelaunay, Style::kStipples}) {
+    RenderOptions o;
+    o.connect.style = style;
+    o.stipple.count = 2000;
+    o.calibration.passes = 0;
+    const RenderResult r = render(image, o);
+    const bool balanced = style_info(style).voronoi_balance;
+    EXPECT_EQ(balanced, style != Style::kTsp && style != Style::kMst) << style_name(style);
+    EXPECT_LT(r.stipples.capacity_spread, 1e-3) << style_name(style);
+    if (balanced) {
+      EXPECT_LT(r.stipples.voronoi_spread, 1e-3) << style_name(style);
+    } else {
+      EXPECT_GT(r.stipples.voronoi_spread, 5e-3) << style_name(style);
+    }
+  }
+}
+
 // Many points: the pen solve and the calibration run on a reduced problem first (~10,000
 // points, the pen wider), then the full-size render; the result must still carry the image's
 // ink with the real pen. With a pen that pays from 1.5 x 10,000 points on.
