@@ -217,8 +217,9 @@ constexpr double kQuickTourCost = 0.15;
 constexpr double kKickCost = 0.33;
 constexpr double kTimedKicksPerPoint = 2.0;
 
+// A negative `count` (a correction of the plan) counts no kicks from the points.
 double tour_cost(const TourOptions& tour, double count) {
-  const std::int64_t kicks = kick_count(tour, static_cast<std::size_t>(count));
+  const std::int64_t kicks = kick_count(tour, static_cast<std::size_t>(std::max(0.0, count)));
   const double counted = kicks < 0 ? kTimedKicksPerPoint * count : static_cast<double>(kicks);
   return count * kQuickTourCost + kKickCost * counted;
 }
