@@ -30,6 +30,11 @@ struct TourOptions {
   // depend on the machine's speed and time_limit is only a cap. In [0, 1e6]; 0 = no count from
   // the points.
   double kicks_per_point = 0.0;
+  // The first local search (and the seam search of the two halves, see threads) by 3-opt moves
+  // with a breadth-1 Lin-Kernighan continuation instead of the backtracking LK step: about
+  // 1/3 of its time, for a tour ~0.15 % longer before the kicks (camera stipples, 250,000
+  // points). For tours that are only measured, with max_kicks = 0 (render() does so).
+  bool quick_search = false;
   std::uint64_t seed = 1;
   // Worker threads (0 = one per core): from 50,000 cities the first local search and the kicks
   // run on two halves of the instance at once (docs/tsp.md). The tour does not depend on it.

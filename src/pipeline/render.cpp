@@ -209,11 +209,13 @@ struct Job {
 };
 
 // Relative cost of one render's stages, for the job's progress: stippling 1 per point; a
-// tour's construction and first local search ~0.15 per point, each kick ~0.33 (both measured
-// at 160,000 points; a tour ended by its time limit only is counted as 2 kicks per point); the
-// other styles' nets ~0.05 per point and a density division ~0.3 (estimates: they are small
-// next to the stippling).
+// tour's construction and first local search ~0.15 per point (~0.085 with the quick search:
+// 1.75 s against 3.12 s at 250,000 points), each kick ~0.33 (measured at 160,000 points; a
+// tour ended by its time limit only is counted as 2 kicks per point); the other styles' nets
+// ~0.05 per point and a density division ~0.3 (estimates: they are small next to the
+// stippling).
 constexpr double kQuickTourCost = 0.15;
+constexpr double kQuickSearchTourCost = 0.085;
 constexpr double kKickCost = 0.33;
 constexpr double kTimedKicksPerPoint = 2.0;
 
@@ -221,7 +223,7 @@ constexpr double kTimedKicksPerPoint = 2.0;
 double tour_cost(const TourOptions& tour, double count) {
   const std::int64_t kicks = kick_count(tour, static_cast<std::size_t>(std::max(0.0, count)));
   const double counted = kicks < 0 ? kTimedKicksPerPoint * count : static_cast<double>(kicks);
-  return count * kQuickTourCost + kKickCost * counted;
+  return count * (tour.quick_search ? kQuickSearchTourCost : kQuickTourCost) + kKickCost * counted;
 }
 
 // Of connecting `count` points.
@@ -413,7 +415,8 @@ constexpr int kFullPasses = 1;
 constexpr double kCoarseInkTolerance = 0.005;
 
 // The full-size pass measures a preview: a shorter CCCVT (8 Lloyd iterations instead of 20, no
-// Voronoi balancing, capacities to 1 %) with the count the coarse level solved, its line width
+// Voronoi balancing, capacities to 1 %) with the count the coarse level solved, a tour from the
+// quick first search (~0.14 % longer, in half the time: docs/pipeline.md), its line width
 // set for equal ink (its less settled points make a ~4 % longer tour, so the pen's width would
 // carry ~4 % more ink and bias the measured curve). On the A4 job (camera, 0.3 mm pen, 165,434
 // points) it costs ~45 % of a full stippling and measured gamma 1.007 / MAE(2h) 0.0111, against
@@ -427,6 +430,7 @@ RenderOptions preview_of(const RenderOptions& o) {
   p.stipple.balance_passes = 0;
   p.stipple.capacity_tolerance = std::max(o.stipple.capacity_tolerance, kPreviewCapacityTolerance);
   p.ink.fixed_width = 0.0;
+  p.connect.tour.quick_search = true;
   return p;
 }
 

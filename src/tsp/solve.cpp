@@ -170,25 +170,26 @@ Renumbering renumber(const std::vector<Point>& points, const std::vector<int>& o
   return r;
 }
 
-// The LK step with breadth kInitBreadth from the queued cities until none has an improving
-// move; tick(queued) is called as the queue drains.
+// The LK step with breadth kInitBreadth (or, with options.quick_search, the cheap breadth-1
+// continuation) from the queued cities until none has an improving move; tick(queued) is
+// called as the queue drains.
 template <class Tick>
-void search_queued(detail::LinKernighan& search, Tick&& tick) {
-  search.set_search(true, kInitBreadth[0], kInitBreadth[1]);
+void search_queued(detail::LinKernighan& search, const TourOptions& options, Tick&& tick) {
+  search.set_search(!options.quick_search, kInitBreadth[0], kInitBreadth[1]);
   search.run(tick);
 }
 
 // Step 3, first local search: every city queued, search_queued. Reports progress 0.1..0.2;
 // throws Cancelled once `stop` (if given) is set; returns the tour length.
-double first_local_search(detail::LinKernighan& search, int n, const ProgressCallback& progress,
+double first_local_search(detail::LinKernighan& search, int n, const TourOptions& options,
                           const std::atomic<bool>* stop = nullptr) {
   search.push_all();
   double shown = 0.1;  // the queue can grow again: keep the reported fraction monotone
-  search_queued(search, [&](std::size_t queued) {
+  search_queued(search, options, [&](std::size_t queued) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) throw Cancelled();
     const double done = 1.0 - static_cast<double>(queued) / n;
     shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
-    report_progress(progress, "tour", shown);
+    report_progress(options.progress, "tour", shown);
   });
   return search.length();
 }
@@ -276,7 +277,7 @@ void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, d
   std::vector<int> identity(static_cast<std::size_t>(m));
   std::iota(identity.begin(), identity.end(), 0);
   detail::LinKernighan search(d, identity, c.nbr, c.k, eps, probe_limit(m));
-  first_local_search(search, m, options.progress, &stop);
+  first_local_search(search, m, options, &stop);
   const auto in_caller_numbers = [&](std::vector<int> order) {
     for (int& city : order) city = half.cities[city];
     return order;
@@ -378,7 +379,7 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
   detail::LinKernighan joined(d, join_halves(halves[0], halves[1], d, candidates, side),
                               candidates.nbr, candidates.k, eps, probe_limit(n));
   joined.push_cities(seam);
-  search_queued(joined, [](std::size_t) {});
+  search_queued(joined, options, [](std::size_t) {});
   if (max_kicks == 0) {
     initial_length = joined.length();
   } else {
@@ -418,7 +419,7 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
     detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
     // Kicks draw their cities in the original numbering, so tours do not depend on it.
     search.set_kick_cities(std::move(r.inverse));
-    result.initial_length = first_local_search(search, n, options.progress);
+    result.initial_length = first_local_search(search, n, options);
     result.kicks = kick_schedule(search, n, options, max_kicks, start, limit);
     order = search.order();
   }

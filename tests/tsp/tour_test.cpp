@@ -213,6 +213,27 @@ TEST(Tour, KicksPerPoint) {
   EXPECT_EQ(solve_tour_result(p, o).kicks, kMaxKicksFromPoints + 1);
 }
 
+// The quick first search on one instance and on two halves (from 50,000 points): a valid,
+// uncrossed tour that does not depend on the threads, a little longer than the full search's.
+TEST(Tour, QuickSearchIsAValidTourALittleLonger) {
+  for (const int n : {20000, 60000}) {
+    const auto p = random_points(n, 61);
+    TourOptions o = fixed_kicks(0);
+    const TourResult full = solve_tour_result(p, o);
+    o.quick_search = true;
+    o.threads = 1;
+    const TourResult one = solve_tour_result(p, o);
+    o.threads = 2;
+    const TourResult quick = solve_tour_result(p, o);
+    ASSERT_TRUE(is_permutation(quick.order, p.size()));
+    EXPECT_EQ(one.order, quick.order);
+    EXPECT_EQ(proper_crossings(p, quick.order), 0);
+    // Measured on uniform points: 0.41 % (20,000) and 0.28 % (60,000) longer.
+    EXPECT_GT(quick.length, full.length);
+    EXPECT_LT(quick.length, 1.015 * full.length);
+  }
+}
+
 TEST(Tour, ProgressAndCancellation) {
   const auto p = random_points(3000, 41);
   TourOptions o = fixed_kicks(5000);
