@@ -1,11 +1,12 @@
-// bench_pipeline [--all] [row ...]: the jobs real plots bring (issue 16), each in a fresh process
-// (peak RSS per row): A4 with a 0.3 mm pen (tsp), A3 landscape with a 0.5 mm pen (voronoi,
-// delaunay), tsp at 160,000 points, 1,000,000-point TSP art (--all: with --calibrate 0 and the
-// default), and 100,000 stipples. Per row: the point count, wall time split by stage (from the
-// progress callback: time after a stage reports 1.0 counts as "other": equal ink, calibration
-// checks, plot), renders done, peak RSS, ink ratio, and gamma and MAE at 2h from evaluate()
-// (darkness in the default tone space, linear light), and for one-stroke styles the tour's
-// proper self-crossings (there should be none). Rows can be picked by name.
+// bench_pipeline [--all] [--default-allocator] [row ...]: the jobs real plots bring (issue 16),
+// each in a fresh process (peak RSS per row): A4 with a 0.3 mm pen (tsp), A3 landscape with a
+// 0.5 mm pen (voronoi, delaunay), tsp at 160,000 points, 1,000,000-point TSP art (--all: with
+// --calibrate 0 and the default), and 100,000 stipples. The allocator keeps freed memory, as
+// in the CLI (scribble/allocator.hpp), unless --default-allocator. Per row: the point count, wall
+// time split by stage (from the progress callback: time after a stage reports 1.0 counts as
+// "other": equal ink, calibration checks, plot), renders done, peak RSS, ink ratio, and gamma and
+// MAE at 2h from evaluate() (darkness in the default tone space, linear light), and for one-stroke
+// styles the tour's proper self-crossings (there should be none). Rows can be picked by name.
 #include "scribble/pipeline.hpp"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "scribble/allocator.hpp"
 #include "scribble/evaluate.hpp"
 #include "support/crossings.hpp"
 #include "support/images.hpp"
@@ -121,11 +123,13 @@ void run(const Job& job) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool all = false;
+  bool all = false, keep_freed = true;
   std::vector<std::string> picked;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--all") {
+    if (a == "--default-allocator") {
+      keep_freed = false;
+    } else if (a == "--all") {
       all = true;
     } else {
       picked.push_back(a);
@@ -145,7 +149,11 @@ int main(int argc, char** argv) {
   stipples.stipple_only = true;
   jobs.push_back(stipples);
 
-  std::printf("bench_pipeline: render() with default settings unless stated; wall s by stage\n");
+  // As the CLI does (scribble/allocator.hpp), unless --default-allocator.
+  const bool kept = keep_freed && keep_freed_memory();
+  std::printf(
+      "bench_pipeline: render() with default settings unless stated; wall s by stage; %s\n",
+      kept ? "allocator keeps freed memory (as the CLI)" : "the C library's allocator defaults");
   std::printf(
       "| job | image | points | wall s | stipple s | tour s | other s | renders | peak RSS MB | "
       "ink / gamma(2h) / MAE(2h) | crossings |\n");

@@ -7,6 +7,7 @@
 #include "cli.hpp"
 #include "core/output_file.hpp"
 #include "option_flags.hpp"
+#include "scribble/allocator.hpp"
 #include "scribble/error.hpp"
 #include "signals.hpp"
 #include "suggest.hpp"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
 
   guard_standard_streams();
   install_signal_handlers();
+  scribble::keep_freed_memory();  // big jobs re-fault their diagrams' memory otherwise
   try {
     try {
       app.parse(argc, argv);
