@@ -12,6 +12,15 @@ namespace scribble::detail {
 
 namespace {
 
+// The matching takes only the nearest few of each candidate row. The rows also hold quadrant
+// neighbours, long edges to other clusters; a matching over those would link clusters before
+// it had joined their insides (with edges it cannot see, being no one's candidates), and the
+// fragments would be poor: on DIMACS-clustered 10^5 cities the greedy tour came out 7 % longer
+// (135.2 against 125.9 million), and still 2.4 % after the first local search. Uniform points
+// lose nothing (their quadrant neighbours are near). The fragments' ends are joined afterwards
+// over their own nearest ends.
+constexpr int kMatchedNeighbors = 5;
+
 struct Candidate {
   double length;
   int a, b;
@@ -71,9 +80,10 @@ std::vector<int> greedy_tour(const std::vector<Point>& points, const Metric& d,
   Fragments f(n);
   f.set_components(n);
   std::vector<Candidate> edges;
-  edges.reserve(static_cast<std::size_t>(n) * k);
+  const int kept = std::min(kMatchedNeighbors, k);  // of each row, sorted nearest first
+  edges.reserve(static_cast<std::size_t>(n) * kept);
   for (int a = 0; a < n; ++a) {
-    for (int s = 0; s < k; ++s) {
+    for (int s = 0; s < kept; ++s) {
       const int b = nbr[static_cast<std::size_t>(a) * k + s];
       if (b < 0) break;
       // Each pair once: from its smaller end, or from the larger when it is not mutual.
@@ -81,7 +91,7 @@ std::vector<int> greedy_tour(const std::vector<Point>& points, const Metric& d,
         edges.push_back({d(a, b), a, b});
       } else {
         const int* row = nbr.data() + static_cast<std::size_t>(b) * k;
-        if (std::find(row, row + k, a) == row + k) edges.push_back({d(a, b), b, a});
+        if (std::find(row, row + kept, a) == row + kept) edges.push_back({d(a, b), b, a});
       }
     }
   }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <random>
 
@@ -107,6 +108,67 @@ TEST(Construct, GreedyIsATourOfReasonableLength) {
   for (int i = 0; i < 3000; ++i) ASSERT_EQ(sorted[i], i);
   // Greedy is typically 15-20% above optimal, optimal ~0.7124 sqrt(n A) (+ boundary).
   EXPECT_LT(closed_length(d, order), 1.35 * 0.7124 * std::sqrt(3000.0) * 1000.0);
+}
+
+// The greedy heuristic over all n(n-1)/2 edges, by brute force: the reference for greedy_tour.
+double full_greedy_length(const std::vector<Point>& p) {
+  const int n = static_cast<int>(p.size());
+  std::vector<std::pair<double, std::pair<int, int>>> edges;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) edges.push_back({distance(p[a], p[b]), {a, b}});
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<int> root(n), degree(n, 0);
+  std::iota(root.begin(), root.end(), 0);
+  const auto find = [&](int a) {
+    while (root[a] != a) a = root[a] = root[root[a]];
+    return a;
+  };
+  double length = 0.0;
+  int taken = 0;
+  for (const auto& [len, e] : edges) {
+    const auto [a, b] = e;
+    if (degree[a] == 2 || degree[b] == 2) continue;
+    if (taken < n - 1 && find(a) == find(b)) continue;
+    if (taken == n - 1 && (degree[a] != 1 || degree[b] != 1)) continue;
+    root[find(a)] = find(b);
+    ++degree[a], ++degree[b];
+    length += len;
+    if (++taken == n) break;
+  }
+  return length;
+}
+
+// DIMACS-style clusters (as the challenge's portcgen): n/100 uniform centres, normal spread
+// sigma = side / sqrt(n).
+std::vector<Point> dimacs_clusters(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::normal_distribution<double> g(0.0, 1000.0 / std::sqrt(static_cast<double>(n)));
+  std::vector<Point> centres(static_cast<std::size_t>(n / 100));
+  for (auto& c : centres) c = {u(rng), u(rng)};
+  std::vector<Point> p(static_cast<std::size_t>(n));
+  for (auto& q : p) {
+    const Point& c = centres[static_cast<std::size_t>(rng() % centres.size())];
+    q = {c.x + g(rng), c.y + g(rng)};
+  }
+  return p;
+}
+
+// Quadrant candidates are long edges between clusters. A matching that took them would link
+// clusters before it had joined their insides, and the greedy tour would come out longer than
+// the greedy heuristic over every edge: it did, by 5-12 % (7.8 % on the mean of these seeds;
+// 2-4 % now, a single run of the greedy moving by a few % with the instance at this size).
+TEST(Construct, GreedyOnClustersIsAsShortAsTheFullGreedy) {
+  double ratios = 0.0;
+  const unsigned seeds[] = {1u, 2u, 3u};
+  for (unsigned seed : seeds) {
+    const auto p = dimacs_clusters(2000, seed);
+    const Metric d(MetricKind::euclid, p);
+    const auto order = greedy_tour(p, d, quadrant_neighbors(p, 10, 2), 10);
+    ratios += closed_length(d, order) / full_greedy_length(p);
+  }
+  EXPECT_LT(ratios / std::size(seeds), 1.04);
 }
 
 TEST(Uncross, RemovesEveryCrossingOfAGreedyTour) {
