@@ -129,8 +129,8 @@ double full_greedy_length(const std::vector<Point>& p) {
   for (const auto& [len, e] : edges) {
     const auto [a, b] = e;
     if (degree[a] == 2 || degree[b] == 2) continue;
+    // The last edge closes the Hamiltonian path: its two ends are all that is left below 2.
     if (taken < n - 1 && find(a) == find(b)) continue;
-    if (taken == n - 1 && (degree[a] != 1 || degree[b] != 1)) continue;
     root[find(a)] = find(b);
     ++degree[a], ++degree[b];
     length += len;
