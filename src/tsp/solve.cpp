@@ -51,8 +51,8 @@ constexpr int kOneSidedKicksPerCity = 6;
 constexpr double kLkSegmentScale = 2e4;
 constexpr double kLkSegmentMin = 50.0;
 constexpr double kLkSegmentMax = 400.0;
-// Tentative LK reversals are limited to kProbeFactor * sqrt(n) swaps (no limit below ~10^5
-// cities, where the shorter side is always smaller).
+// Tentative LK reversals are limited to kProbeFactor * sqrt(n) swaps (no limit up to ~2,500
+// cities, where a reversal's shorter side, at most n / 2, is always within it).
 constexpr double kProbeFactor = 25.0;
 // What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
 // kicks stop this share of the construction's measured time early to leave room for it (both
