@@ -197,6 +197,53 @@ std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int
   return out;
 }
 
+std::vector<int> with_reverse_neighbors(const std::vector<Point>& points,
+                                        const std::vector<int>& nbr, int k, int extra) {
+  const int n = static_cast<int>(points.size());
+  const int add = std::max(extra, 0);
+  const int wide = k + add;
+  std::vector<int> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(wide), -1);
+  if (n == 0 || k <= 0) return out;
+  // Who lists whom, as compressed rows: the points listing i are by[start[i]..start[i + 1]).
+  std::vector<std::size_t> start(static_cast<std::size_t>(n) + 1, 0);
+  for (int j : nbr) {
+    if (j >= 0) ++start[static_cast<std::size_t>(j) + 1];
+  }
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> by(start[n]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (int i = 0; i < n; ++i) {
+    for (int s = 0; s < k; ++s) {
+      const int j = nbr[static_cast<std::size_t>(i) * k + s];
+      if (j >= 0) by[fill[j]++] = i;
+    }
+  }
+  std::vector<int> row;
+  for (int i = 0; i < n; ++i) {
+    const int* own = nbr.data() + static_cast<std::size_t>(i) * k;
+    const int own_len = static_cast<int>(std::find(own, own + k, -1) - own);
+    auto d2 = [&](int j) {
+      const double dx = points[j].x - points[i].x, dy = points[j].y - points[i].y;
+      return dx * dx + dy * dy;
+    };
+    auto nearer = [&](int a, int b) {
+      const double da = d2(a), db = d2(b);
+      return da < db || (da == db && a < b);
+    };
+    row.clear();
+    for (std::size_t r = start[i]; r < start[i + 1]; ++r) {
+      if (std::find(own, own + own_len, by[r]) == own + own_len) row.push_back(by[r]);
+    }
+    const auto kept = row.begin() + std::min<std::ptrdiff_t>(add, std::ssize(row));
+    std::partial_sort(row.begin(), kept, row.end(), nearer);
+    row.erase(kept, row.end());
+    row.insert(row.end(), own, own + own_len);
+    std::sort(row.begin(), row.end(), nearer);
+    std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(i) * wide);
+  }
+  return out;
+}
+
 std::vector<int> nearest_neighbors(const std::vector<Point>& points, int k) {
   const int n = static_cast<int>(points.size());
   std::vector<int> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(k), -1);

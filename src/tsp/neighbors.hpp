@@ -19,4 +19,12 @@ std::vector<int> nearest_neighbors(const std::vector<Point>& points, int k);
 std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int per_quadrant,
                                     int threads = 1);
 
+// The rows of `nbr` (n rows of k, -1 padded) widened to k + extra: each row keeps its own
+// entries and gains up to `extra` of the points that list it but are not in it, the nearest
+// first (ties by index); rows sorted nearest first, -1 padded. Makes the lists closer to a
+// symmetric neighbour graph, as Concorde's and LKH's are: a point at a cluster's rim that
+// another cluster's points list can reach them back.
+std::vector<int> with_reverse_neighbors(const std::vector<Point>& points,
+                                        const std::vector<int>& nbr, int k, int extra);
+
 }  // namespace scribble::detail

@@ -1,14 +1,14 @@
-// Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree), greedy
-// edge matching, 3-opt + Lin-Kernighan local search (sequential 3-opt + backtracking LK step)
-// with don't-look bits, then chained local search (Martin, Otto & Felten 1991; Applegate, Cook &
-// Rohe 2003): 2n cheap double-bridge kicks (alternately segment-local and neighbour-local,
-// repaired by 3-opt + a breadth-1 LK continuation), then segment kicks repaired by the full LK
-// step (one-sided for the first 6n), until the time budget or the kick count runs out; a final
-// pass removes any crossing.
-// Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
-// Layout: solve() validates, merges duplicates and picks the solver; the heuristic one,
-// chained_lin_kernighan(), is its named steps (candidate_lists, greedy_tour,
-// first_local_search, kick_schedule), so another solver can be added beside it.
+// Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree, with
+// reverse neighbours below 50,000 cities), greedy edge matching, 3-opt + Lin-Kernighan local search
+// (sequential 3-opt + backtracking LK step) with don't-look bits, then chained local search
+// (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): 2n cheap double-bridge kicks
+// (alternately segment-local and neighbour-local, repaired by 3-opt + a breadth-1 LK continuation),
+// then segment kicks repaired by the full LK step (one-sided for the first 6n), until the time
+// budget or the kick count runs out; a final pass removes any crossing. Up to 12 distinct points
+// are solved exactly (Held-Karp). See docs/tsp.md. Layout: solve() validates, merges duplicates and
+// picks the solver; the heuristic one, chained_lin_kernighan(), is its named steps
+// (candidate_lists, greedy_tour, first_local_search, kick_schedule), so another solver can be added
+// beside it.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -35,8 +35,14 @@ namespace {
 using detail::Metric;
 using detail::MetricKind;
 
-constexpr int kNeighbors = 10;    // candidate list length
-constexpr int kPerQuadrant = 2;   // of which up to 2 nearest per quadrant
+constexpr int kNeighbors = 10;   // candidate list length
+constexpr int kPerQuadrant = 2;  // of which up to 2 nearest per quadrant
+// Plus up to 2 of the cities that list a city but are not in its row (below kSplitCities;
+// see candidate_lists).
+constexpr int kReverseNeighbors = 2;
+// From this many cities the first local search and the kicks run on two halves at once (see
+// "Two halves at once" below).
+constexpr int kSplitCities = 50000;
 constexpr int kKickSegment = 50;  // cheap segment kicks: three segments of 1..50 cities
 constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a random city
 // LK breadth at the first two levels: first local search, kick repair.
@@ -120,12 +126,24 @@ struct Candidates {
   int k = 0;
 };
 
-Candidates candidate_lists(const std::vector<Point>& points, const Metric& d, int threads = 1) {
+// The quadrant neighbours of every city, widened by `reverse` of the cities that list it.
+// The reverse entries pay on clusters, where a rim city listed by another cluster's cities
+// then reaches them back: on four generated 10^4-city DIMACS-clustered instances (3 seeds
+// each) -0.17 % at 10 s and -0.29 % at 1 s; the uniform, stipple and TSPLIB means moved
+// by less than 0.02 %.
+// In the two-halves regime they measured worse (C100000, three instances: +0.15 % at 10 s),
+// so solve() asks for them only below kSplitCities (see docs/tsp.md).
+Candidates candidate_lists(const std::vector<Point>& points, const Metric& d, int threads = 1,
+                           int reverse = 0) {
   const int n = static_cast<int>(points.size());
   Candidates c;
   c.k = std::min(kNeighbors, n - 1);
   c.nbr = detail::quadrant_neighbors(points, c.k, std::min(kPerQuadrant, c.k / 4),
                                      detail::thread_count(threads));
+  if (reverse > 0 && c.k > 0) {
+    c.nbr = detail::with_reverse_neighbors(points, c.nbr, c.k, reverse);
+    c.k += reverse;
+  }
   if (d.kind() != MetricKind::euclid) sort_rows(c.nbr, c.k, d);
   return c;
 }
@@ -251,7 +269,6 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
 // each); the two cycles are then joined by the
 // cheapest exchange of one edge each among candidate pairs across the cut, and the cities with
 // a candidate across it are searched again. The tour does not depend on the thread count.
-constexpr int kSplitCities = 50000;
 
 struct Half {
   std::vector<int> cities;    // in tour order (the caller's numbering)
@@ -400,7 +417,8 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
                                        std::chrono::steady_clock::time_point start,
                                        TourResult& result) {
   const int n = static_cast<int>(points.size());
-  Candidates candidates = candidate_lists(points, d, options.threads);
+  Candidates candidates =
+      candidate_lists(points, d, options.threads, n < kSplitCities ? kReverseNeighbors : 0);
   report_progress(options.progress, "tour", 0.05);
   const std::vector<int> greedy = detail::greedy_tour(points, d, candidates.nbr, candidates.k);
   report_progress(options.progress, "tour", 0.1);

@@ -98,6 +98,43 @@ TEST(Neighbors, KdTreeMatchesBruteForce) {
   }
 }
 
+TEST(Neighbors, ReverseNeighborsAreTheNearestOfThoseListingACity) {
+  const auto p = clustered_points(900, 11);  // rim cities of clusters are listed from afar
+  const int k = 10, extra = 2, wide = k + extra;
+  const auto own = quadrant_neighbors(p, k, 2);
+  const auto rows = with_reverse_neighbors(p, own, k, extra);
+  ASSERT_EQ(rows.size(), p.size() * wide);
+  int widened = 0;
+  for (int i = 0; i < 900; ++i) {
+    const int* mine = own.data() + static_cast<std::size_t>(i) * k;
+    const int* row = rows.data() + static_cast<std::size_t>(i) * wide;
+    // Brute force: the cities listing i that i does not list, nearest first, ties by index.
+    std::vector<std::pair<double, int>> listers;
+    for (int j = 0; j < 900; ++j) {
+      const int* theirs = own.data() + static_cast<std::size_t>(j) * k;
+      if (std::find(theirs, theirs + k, i) != theirs + k &&
+          std::find(mine, mine + k, j) == mine + k) {
+        listers.emplace_back(distance(p[i], p[j]), j);
+      }
+    }
+    std::sort(listers.begin(), listers.end());
+    std::vector<int> expected(mine, std::find(mine, mine + k, -1));
+    for (std::size_t s = 0; s < listers.size() && s < static_cast<std::size_t>(extra); ++s) {
+      expected.push_back(listers[s].second);
+    }
+    widened += expected.size() > static_cast<std::size_t>(k);
+    std::vector<int> got(row, std::find(row, row + wide, -1));
+    for (int s = static_cast<int>(got.size()); s < wide; ++s) ASSERT_EQ(row[s], -1);
+    for (std::size_t s = 1; s < got.size(); ++s) {
+      EXPECT_LE(distance(p[i], p[got[s - 1]]), distance(p[i], p[got[s]])) << i;
+    }
+    std::sort(got.begin(), got.end());
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(got, expected) << i;
+  }
+  EXPECT_GT(widened, 90);  // the case is exercised, not vacuous
+}
+
 TEST(Construct, GreedyIsATourOfReasonableLength) {
   const auto p = random_points(3000, 8);
   const Metric d(MetricKind::euclid, p);
