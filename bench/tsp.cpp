@@ -6,8 +6,8 @@
 //
 //   bench_tsp [--budgets 0.1,1,10] [--only NAME] [--random N] [--seed S] [--kicks K]
 //             [--no-tsplib]
-//   bench_tsp --write-classes DIR [--sizes 1000,10000,100000] [--seed S] [--scribble PATH]
-//             [--image PATH]
+//   bench_tsp --write-classes DIR [--sizes 1000,10000,100000] [--seed S] [--instances K]
+//             [--scribble PATH] [--image PATH]
 //
 // --kicks K stops every run after K kicks (the budget is then only an upper bound), for
 // machine-independent tours; "cpu s" is the process CPU time of the run.
@@ -19,6 +19,9 @@
 // random_clustered), P<n>.tsp drilling / PLA-like (random_drilling), and S<n>.tsp stipples of
 // the image (`scribble stipple IMAGE -n <n>`, run as a child process; skipped with a message
 // when the scribble binary is not found). The files are a pure function of (sizes, seed).
+// --instances K writes K of each, seeds S .. S + K - 1, as <class><n>s<seed>.tsp: judge a
+// change to construction or the first local search on several instances, not several seeds
+// of one (the seed of a solve varies only its kicks).
 #include "scribble/tsp.hpp"
 
 #include <algorithm>
@@ -130,12 +133,13 @@ std::string default_scribble() {
 }
 
 int write_classes(const std::string& dir, const std::vector<double>& sizes, std::uint64_t seed,
-                  const std::string& scribble_cli, const std::string& image) {
+                  const std::string& scribble_cli, const std::string& image,
+                  const std::string& suffix) {
   std::filesystem::create_directories(dir);
   const std::string tag = " (bench_tsp --write-classes, seed " + std::to_string(seed) + ")";
   for (double size : sizes) {
     const int n = static_cast<int>(size);
-    const std::string ns = std::to_string(n);
+    const std::string ns = std::to_string(n) + suffix;
     write_instance(dir + "/E" + ns + ".tsp", "E" + ns, random_uniform(n, seed),
                    "uniform in a 1e6 square" + tag);
     write_instance(dir + "/C" + ns + ".tsp", "C" + ns, random_clustered(n, seed),
@@ -148,13 +152,28 @@ int write_classes(const std::string& dir, const std::vector<double>& sizes, std:
       continue;
     }
     const std::string out = dir + "/S" + ns + ".tsp";
-    const std::string cmd = "'" + scribble_cli + "' stipple '" + image + "' -n " + ns + " --seed " +
-                            std::to_string(seed) + " --threads 1 -o '" + out + "' 2>/dev/null";
+    const std::string cmd = "'" + scribble_cli + "' stipple '" + image + "' -n " +
+                            std::to_string(n) + " --seed " + std::to_string(seed) +
+                            " --threads 1 -o '" + out + "' 2>/dev/null";
     if (std::system(cmd.c_str()) != 0) {
       std::fprintf(stderr, "bench_tsp: %s: failed\n", cmd.c_str());
       return 1;
     }
     std::printf("%s: %d stipples of %s\n", out.c_str(), n, image.c_str());
+  }
+  return 0;
+}
+
+// K instances per class and size, seeds seed .. seed + K - 1, named <class><n>s<seed>.tsp
+// (bench_tsp_versus keys instances by file stem); one instance keeps the plain names.
+int write_classes(const std::string& dir, const std::vector<double>& sizes, std::uint64_t seed,
+                  int instances, const std::string& scribble_cli, const std::string& image) {
+  if (instances == 1) return write_classes(dir, sizes, seed, scribble_cli, image, "");
+  for (int i = 0; i < instances; ++i) {
+    const std::uint64_t s = seed + static_cast<std::uint64_t>(i);
+    std::string suffix = "s";
+    suffix += std::to_string(s);
+    if (const int rc = write_classes(dir, sizes, s, scribble_cli, image, suffix)) return rc;
   }
   return 0;
 }
@@ -173,6 +192,7 @@ int main(int argc, char** argv) {
   std::string classes_dir, scribble_cli = default_scribble();
   std::string image = std::string(SCRIBBLE_SHARED_DIR) + "/images/retina.jpg";
   std::vector<double> sizes{1000, 10000, 100000};
+  int instances = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--budgets" && i + 1 < argc)
@@ -189,6 +209,8 @@ int main(int argc, char** argv) {
       tsplib = false;
     else if (a == "--write-classes" && i + 1 < argc)
       classes_dir = argv[++i];
+    else if (a == "--instances" && i + 1 < argc)
+      instances = std::stoi(argv[++i]);
     else if (a == "--sizes" && i + 1 < argc)
       sizes = parse_list(argv[++i]);
     else if (a == "--scribble" && i + 1 < argc)
@@ -200,11 +222,17 @@ int main(int argc, char** argv) {
                    "usage: bench_tsp [--budgets 0.1,1,10] [--only NAME] [--random N] "
                    "[--seed S] [--kicks K] [--no-tsplib]\n"
                    "       bench_tsp --write-classes DIR [--sizes 1000,10000,100000] [--seed S] "
-                   "[--scribble PATH] [--image PATH]\n");
+                   "[--instances K] [--scribble PATH] [--image PATH]\n");
       return 2;
     }
   }
-  if (!classes_dir.empty()) return write_classes(classes_dir, sizes, seed, scribble_cli, image);
+  if (instances < 1) {
+    std::fprintf(stderr, "bench_tsp: --instances: must be at least 1\n");
+    return 2;
+  }
+  if (!classes_dir.empty()) {
+    return write_classes(classes_dir, sizes, seed, instances, scribble_cli, image);
+  }
   const std::string dir = std::string(SCRIBBLE_SHARED_DIR) + "/data/";
   std::printf("| instance | n | budget s | length | %% above opt | time s | cpu s | kicks |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
