@@ -17,6 +17,20 @@ constexpr int kLeaf = 8;
 constexpr int kQuadrantBudget = 512;   // points a quadrant query may examine
 constexpr int kRowsPerThread = 20000;  // below this many rows a thread costs more than it saves
 
+// Orders points by their distance to points[from], ties by index: the order of every row.
+struct NearerTo {
+  const std::vector<Point>& points;
+  int from;
+  double d2(int j) const {
+    const double dx = points[j].x - points[from].x, dy = points[j].y - points[from].y;
+    return dx * dx + dy * dy;
+  }
+  bool operator()(int a, int b) const {
+    const double da = d2(a), db = d2(b);
+    return da < db || (da == db && a < b);
+  }
+};
+
 class KdTree {
  public:
   explicit KdTree(const std::vector<Point>& points)
@@ -182,14 +196,7 @@ std::vector<int> quadrant_neighbors(const std::vector<Point>& points, int k, int
             if (static_cast<int>(row.size()) >= k) break;
             if (j >= 0 && std::find(row.begin(), row.end(), j) == row.end()) row.push_back(j);
           }
-          auto d2 = [&](int j) {
-            const double dx = points[j].x - points[i].x, dy = points[j].y - points[i].y;
-            return dx * dx + dy * dy;
-          };
-          std::sort(row.begin(), row.end(), [&](int a, int b) {
-            const double da = d2(a), db = d2(b);
-            return da < db || (da == db && a < b);
-          });
+          std::sort(row.begin(), row.end(), NearerTo{points, i});
           row.resize(std::min<std::size_t>(row.size(), static_cast<std::size_t>(k)));
           std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(i) * k);
         }
@@ -222,14 +229,7 @@ std::vector<int> with_reverse_neighbors(const std::vector<Point>& points,
   for (int i = 0; i < n; ++i) {
     const int* own = nbr.data() + static_cast<std::size_t>(i) * k;
     const int own_len = static_cast<int>(std::find(own, own + k, -1) - own);
-    auto d2 = [&](int j) {
-      const double dx = points[j].x - points[i].x, dy = points[j].y - points[i].y;
-      return dx * dx + dy * dy;
-    };
-    auto nearer = [&](int a, int b) {
-      const double da = d2(a), db = d2(b);
-      return da < db || (da == db && a < b);
-    };
+    const NearerTo nearer{points, i};
     row.clear();
     for (std::size_t r = start[i]; r < start[i + 1]; ++r) {
       if (std::find(own, own + own_len, by[r]) == own + own_len) row.push_back(by[r]);

@@ -1,14 +1,16 @@
 // Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree, with
-// reverse neighbours below 50,000 cities), greedy edge matching, 3-opt + Lin-Kernighan local search
-// (sequential 3-opt + backtracking LK step) with don't-look bits, then chained local search
-// (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): 2n cheap double-bridge kicks
-// (alternately segment-local and neighbour-local, repaired by 3-opt + a breadth-1 LK continuation),
-// then segment kicks repaired by the full LK step (one-sided for the first 6n), until the time
-// budget or the kick count runs out; a final pass removes any crossing. Up to 12 distinct points
-// are solved exactly (Held-Karp). See docs/tsp.md. Layout: solve() validates, merges duplicates and
-// picks the solver; the heuristic one, chained_lin_kernighan(), is its named steps
-// (candidate_lists, greedy_tour, first_local_search, kick_schedule), so another solver can be added
-// beside it.
+// reverse neighbours below 50,000 cities), greedy edge matching, 3-opt + Lin-Kernighan local
+// search (sequential 3-opt + backtracking LK step) with don't-look bits, then chained local
+// search (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): 2n cheap double-bridge kicks
+// (alternately segment-local and neighbour-local, repaired by 3-opt + a breadth-1 LK
+// continuation), then segment kicks repaired by the full LK step (one-sided for the first 6n),
+// until the time budget or the kick count runs out; a final pass removes any crossing.
+//
+// Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
+//
+// Layout: solve() validates, merges duplicates and picks the solver; the heuristic one,
+// chained_lin_kernighan(), is its named steps (candidate_lists, greedy_tour,
+// first_local_search, kick_schedule), so another solver can be added beside it.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
