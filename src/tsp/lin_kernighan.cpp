@@ -306,7 +306,11 @@ bool LinKernighan::lk_step(int level, double gain) {
     }
   };
   collect(e, base, nx(fwd, e), false);
-  collect(base, e, pv(fwd, base), true);
+  // In kick repairs the backtracking levels take standard moves only (as linkern's): with
+  // Mak-Morton moves there too, a repair spends its breadth on twice the candidates. Measured
+  // on 10^4-city uniform and clustered sets and TSPLIB (see docs/tsp.md); in the first local
+  // search they stay (dropping them there cost 0.05 % on TSPLIB at 2 s).
+  if (!logging_ || level >= kLkLevels) collect(base, e, pv(fwd, base), true);
   const int breadth = level < kLkLevels ? breadth_[level] : 1;
   int tried = 0;
   for (int pick = 0; pick < m && tried < breadth; ++pick) {

@@ -120,10 +120,10 @@ class LinKernighan {
   // kick) and takes their closing `gain` off the length.
   void keep_chain(std::size_t flips, double gain);
   // Lin-Kernighan step from t1 (one or both tour neighbours as t2) with tentative flips: standard
-  // moves (the free end moves) and Mak-Morton moves (the fixed end moves), the candidates of a
-  // level ordered by their partial gain, breadth_ of them tried at the first levels
-  // (backtracking while nothing improved), 1 beyond, up to 50 flips; the first descent that
-  // closes with a gain is kept up to its best closing prefix.
+  // moves (the free end moves) and Mak-Morton moves (the fixed end moves; in kick repairs only
+  // beyond the backtracking levels), the candidates of a level ordered by their partial gain,
+  // breadth_ of them tried at the first levels (backtracking while nothing improved), 1 beyond, up
+  // to 50 flips; the first descent that closes with a gain is kept up to its best closing prefix.
   bool lk(int t1);
   bool lk_step(int level, double gain);
   // The LK step's added edges, with a count per city so most tabu checks are O(1).
