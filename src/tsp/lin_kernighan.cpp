@@ -9,7 +9,8 @@
 // open two-flip state. Don't-look bits (Bentley 1992) as a queue of dirty cities. Kicks (Martin,
 // Otto & Felten 1991; Applegate, Cook & Rohe 2003, "Chained Lin-Kernighan for large TSPs"):
 // segment-local and neighbour-local double bridges, repaired locally from their 8 endpoints and
-// rolled back (flip log) unless the tour got shorter.
+// rolled back (flip log) unless the tour got shorter. Long-edge moves: 2-opt and pure 3-opt
+// over the longest tour edges, whose new edges need not be candidates.
 #include "tsp/lin_kernighan.hpp"
 
 #include <algorithm>
@@ -376,6 +377,88 @@ bool LinKernighan::kick(Rng& rng, int max_segment) {
   const int p = rng.below(n);
   auto at = [&](int i) { return tour_.at((p + i) % n); };
   return double_bridge(at(0), at(l1), at(l1 + l2), at(l1 + l2 + l3));
+}
+
+bool LinKernighan::long_edge_move(int m) {
+  const int n = tour_.size();
+  if (n < 8) return false;
+  m = std::min(m, n);
+  auto at = [&](int i) { return tour_.at(i == n ? 0 : i); };
+  // Edge i runs from at(i) to at(i + 1); the m longest (ties by position), in tour order.
+  std::vector<std::pair<double, int>> edges(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) edges[i] = {-d_(at(i), at(i + 1)), i};
+  std::nth_element(edges.begin(), edges.begin() + (m - 1), edges.end());
+  std::vector<int> pos(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) pos[i] = edges[i].second;
+  std::sort(pos.begin(), pos.end());
+  // Removing edges x < y < z leaves a [a1..b] [b1..c] c1. Types: 0 the 2-opt a [b..a1] b1
+  // (edges x, y); 1 a [b1..c] [a1..b] c1; 2 a [b1..c] [b..a1] c1; 3 a [c..b1] [a1..b] c1;
+  // 4 a [b..a1] [c..b1] c1.
+  double best = eps_;
+  int type = -1, bx = 0, by = 0, bz = 0;
+  for (int x = 0; x < m; ++x) {
+    const int a = at(pos[x]), a1 = at(pos[x] + 1);
+    const double d_x = d_(a, a1);
+    for (int y = x + 1; y < m; ++y) {
+      const int b = at(pos[y]), b1 = at(pos[y] + 1);
+      const double d_xy = d_x + d_(b, b1);
+      const double d_ab = d_(a, b), d_ab1 = d_(a, b1), d_a1b1 = d_(a1, b1);
+      if (d_xy - d_ab - d_a1b1 > best) {
+        best = d_xy - d_ab - d_a1b1;
+        type = 0;
+        bx = x;
+        by = y;
+      }
+      for (int z = y + 1; z < m; ++z) {
+        const int c = at(pos[z]), c1 = at(pos[z] + 1);
+        const double removed = d_xy + d_(c, c1);
+        const double added[4] = {d_ab1 + d_(c, a1) + d_(b, c1), d_ab1 + d_(c, b) + d_(a1, c1),
+                                 d_(a, c) + d_a1b1 + d_(b, c1), d_ab + d_(a1, c) + d_(b1, c1)};
+        for (int t = 0; t < 4; ++t) {
+          if (removed - added[t] > best) {
+            best = removed - added[t];
+            type = 1 + t;
+            bx = x;
+            by = y;
+            bz = z;
+          }
+        }
+      }
+    }
+  }
+  if (type < 0) return false;
+  const int a = at(pos[bx]), a1 = at(pos[bx] + 1), b = at(pos[by]), b1 = at(pos[by] + 1);
+  const int c = at(pos[bz]), c1 = at(pos[bz] + 1);
+  // reverse(a1, c) turns [a1..b] [b1..c] into [c..b1] [b..a1]; the others turn pieces back.
+  switch (type) {
+    case 0:
+      tour_.reverse(a1, b);
+      break;
+    case 1:
+      tour_.reverse(a1, c);
+      tour_.reverse(c, b1);
+      tour_.reverse(b, a1);
+      break;
+    case 2:
+      tour_.reverse(a1, c);
+      tour_.reverse(c, b1);
+      break;
+    case 3:
+      tour_.reverse(a1, c);
+      tour_.reverse(b, a1);
+      break;
+    default:
+      tour_.reverse(a1, b);
+      tour_.reverse(b1, c);
+      break;
+  }
+  length_ -= best;
+  for (int city : {a, a1, b, b1}) push(city);
+  if (type > 0) {
+    push(c);
+    push(c1);
+  }
+  return true;
 }
 
 bool LinKernighan::walk_kick(Rng& rng, int steps) {

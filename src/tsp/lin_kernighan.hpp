@@ -74,6 +74,12 @@ class LinKernighan {
   // and hence the tours, do not depend on the numbering).
   void set_kick_cities(std::vector<int> city) { kick_city_ = std::move(city); }
   double length() const { return length_; }
+  // The best 2-opt or pure 3-opt move (segment swap, either or both segments reversed) whose
+  // removed edges are among the `m` longest of the tour, made if it shortens the tour; its
+  // ends are queued (run() then searches around them). The new edges need not be candidates:
+  // this is how blocks far apart get reordered (drilling and clustered sets), which the
+  // neighbour lists cannot see. O(n + m^3). Returns true when a move was made.
+  bool long_edge_move(int m);
   // How a city without an improving 3-opt move is searched further: with `lk` the
   // backtracking Lin-Kernighan step (breadth `first` at its first level, `second` at the second,
   // 1 beyond), else the cheap breadth-1 continuation of the best open 3-opt state. With

@@ -62,6 +62,14 @@ constexpr double kLkSegmentMax = 400.0;
 // Tentative LK reversals are limited to kProbeFactor * sqrt(n) swaps (no limit up to ~2,500
 // cities, where a reversal's shorter side, at most n / 2, is always within it).
 constexpr double kProbeFactor = 25.0;
+// Long-edge moves (LinKernighan::long_edge_move) among the 50 longest tour edges (at most a
+// quarter of them): after the first local search while they shorten the tour (at most 100),
+// then once every n kicks (at least 1,000: small instances kick fast). On drilling-like
+// blocks of rows they reorder the blocks, which no kick did (P10000 x 4 at 2 s: -2.0 %; see
+// docs/tsp.md).
+constexpr int kLongEdges = 50;
+constexpr int kLongEdgeRounds = 100;
+constexpr std::int64_t kLongEdgeMinKicks = 1000;
 // What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
 // kicks stop this share of the construction's measured time early to leave room for it (both
 // are O(n): 0.5-1 s after 6-9 s of construction at 10^6 cities on the 2-core reference machine).
@@ -199,8 +207,18 @@ void search_queued(detail::LinKernighan& search, const TourOptions& options, Tic
   search.run(tick);
 }
 
-// Step 3, first local search: every city queued, search_queued. Reports progress 0.1..0.2;
-// throws Cancelled once `stop` (if given) is set; returns the tour length.
+// Long-edge moves while they shorten the tour, each followed by the current search around
+// its ends.
+void relink_long_edges(detail::LinKernighan& search, int n) {
+  const int m = std::clamp(n / 4, 3, kLongEdges);
+  for (int round = 0; round < kLongEdgeRounds && search.long_edge_move(m); ++round) {
+    search.run([](std::size_t) {});
+  }
+}
+
+// Step 3, first local search: every city queued, search_queued, then relink_long_edges.
+// Reports progress 0.1..0.2; throws Cancelled once `stop` (if given) is set; returns the tour
+// length.
 double first_local_search(detail::LinKernighan& search, int n, const TourOptions& options,
                           const std::atomic<bool>* stop = nullptr) {
   search.push_all();
@@ -211,6 +229,7 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
     shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
     report_progress(options.progress, "tour", shown);
   });
+  relink_long_edges(search, n);
   return search.length();
 }
 
@@ -219,8 +238,9 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
-// step. Stops after `max_kicks` kicks (unless < 0) or when the seconds since `start` exceed
-// `limit`; reports progress 0.2..1. Returns the kicks made.
+// step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. Stops after `max_kicks`
+// kicks (unless < 0) or when the seconds since `start` exceed `limit`; reports progress
+// 0.2..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
                            double limit, const std::atomic<bool>* stop = nullptr) {
@@ -230,6 +250,7 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
       kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
   search.set_search(false);
 
+  const std::int64_t relink_every = std::max<std::int64_t>(n, kLongEdgeMinKicks);
   detail::Rng rng(options.seed);
   std::int64_t kicks = 0;
   while (max_kicks < 0 || kicks < max_kicks) {
@@ -243,6 +264,7 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
       }
       report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
     }
+    if (kicks > 0 && kicks % relink_every == 0) relink_long_edges(search, n);
     if (kicks < cheap_kicks) {
       // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
       // tour-distant parts that are close in the plane.

@@ -1,6 +1,6 @@
 // Solver internals: the array tour's reversal semantics, k-d tree neighbour lists against
-// brute force, the greedy construction, the uncrossing pass on tours that do cross, and the
-// EUC_2D rounding.
+// brute force, the greedy construction, the uncrossing pass on tours that do cross, the
+// EUC_2D rounding, and the long-edge moves on blocks the neighbour lists do not connect.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -304,6 +304,73 @@ TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
       for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
     }
   }
+}
+
+// Six blocks of 12 x 12 grid points in a row, far apart, each visited in a serpentine but the
+// blocks in a scrambled order; the neighbour lists do not reach from one block to another.
+TEST(LinKernighan, LongEdgeMovesReorderFarBlocks) {
+  constexpr int kSide = 12, kBlocks = 6;
+  constexpr double kGap = 1000.0;
+  const int order_of_blocks[kBlocks] = {0, 3, 1, 5, 2, 4};
+  std::vector<Point> p;
+  std::vector<int> start;
+  for (const int block : order_of_blocks) {
+    for (int row = 0; row < kSide; ++row) {
+      for (int col = 0; col < kSide; ++col) {
+        const int c = row % 2 == 0 ? col : kSide - 1 - col;
+        start.push_back(static_cast<int>(p.size()));
+        p.push_back({block * kGap + 10.0 * c, 10.0 * row});
+      }
+    }
+  }
+  const Metric d(MetricKind::euc_2d, p);
+  const auto nbr = nearest_neighbors(p, 10);  // all within the own block
+  const int n = static_cast<int>(p.size());
+  LinKernighan search(d, start, nbr, 10, 0.5, n);
+  search.set_search(true, 5, 3);
+  const double before = search.length();
+  int moves = 0;
+  while (moves < 100 && search.long_edge_move(50)) {
+    search.run([](std::size_t) {});
+    ++moves;
+  }
+  EXPECT_GT(moves, 0);
+  EXPECT_LT(search.length(), before);
+  EXPECT_NEAR(search.length(), closed_length(d, search.order()), 1e-9 * before);
+  std::vector<int> sorted = search.order();
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
+  // The tour now runs along the row of blocks and back: its edges between blocks add up to
+  // about twice the row's length, not the scrambled order's detours.
+  double between = 0.0;
+  const std::vector<int> order = search.order();
+  for (int i = 0; i < n; ++i) {
+    const int a = order[i], b = order[(i + 1) % n];
+    if (std::floor(p[a].x / kGap + 0.01) != std::floor(p[b].x / kGap + 0.01)) between += d(a, b);
+  }
+  EXPECT_LT(between, 2.0 * (kBlocks - 1) * kGap);
+  // The loop ended because no move was left: no 2-opt move and no segment swap whose removed
+  // edges are among the 50 longest improves (checked here by brute force over positions).
+  std::vector<int> longest(static_cast<std::size_t>(n));
+  std::iota(longest.begin(), longest.end(), 0);
+  auto edge = [&](int i) { return d(order[i], order[(i + 1) % n]); };
+  std::stable_sort(longest.begin(), longest.end(), [&](int x, int y) { return edge(x) > edge(y); });
+  longest.resize(50);
+  std::sort(longest.begin(), longest.end());
+  int improving = 0;
+  for (int x = 0; x < 50; ++x) {
+    for (int y = x + 1; y < 50; ++y) {
+      const int a = order[longest[x]], a1 = order[longest[x] + 1];
+      const int b = order[longest[y]], b1 = order[(longest[y] + 1) % n];
+      if (edge(longest[x]) + edge(longest[y]) - d(a, b) - d(a1, b1) > 0.5) ++improving;
+      for (int z = y + 1; z < 50; ++z) {
+        const int c = order[longest[z]], c1 = order[(longest[z] + 1) % n];
+        const double removed = edge(longest[x]) + edge(longest[y]) + edge(longest[z]);
+        if (removed - d(a, b1) - d(c, a1) - d(b, c1) > 0.5) ++improving;
+      }
+    }
+  }
+  EXPECT_EQ(improving, 0);
 }
 
 TEST(Metric, Euc2dRoundsToNearestLikeFloorOfHalfUp) {
