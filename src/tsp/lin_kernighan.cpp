@@ -384,24 +384,30 @@ bool LinKernighan::long_edge_move(int m) {
   if (n < 8) return false;
   m = std::min(m, n);
   auto at = [&](int i) { return tour_.at(i == n ? 0 : i); };
-  // Edge i runs from at(i) to at(i + 1); the m longest (ties by position), in tour order.
+  // Edge i runs from at(i) to at(i + 1); the m longest (ties by position), in tour order, with
+  // their ends and lengths.
   std::vector<std::pair<double, int>> edges(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) edges[i] = {-d_(at(i), at(i + 1)), i};
   std::nth_element(edges.begin(), edges.begin() + (m - 1), edges.end());
-  std::vector<int> pos(static_cast<std::size_t>(m));
-  for (int i = 0; i < m; ++i) pos[i] = edges[i].second;
-  std::sort(pos.begin(), pos.end());
+  std::sort(edges.begin(), edges.begin() + m,
+            [](const auto& u, const auto& v) { return u.second < v.second; });
+  std::vector<int> from(static_cast<std::size_t>(m)), to(static_cast<std::size_t>(m));
+  std::vector<double> len(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    from[i] = at(edges[i].second);
+    to[i] = at(edges[i].second + 1);
+    len[i] = -edges[i].first;
+  }
   // Removing edges x < y < z leaves a [a1..b] [b1..c] c1. Types: 0 the 2-opt a [b..a1] b1
   // (edges x, y); 1 a [b1..c] [a1..b] c1; 2 a [b1..c] [b..a1] c1; 3 a [c..b1] [a1..b] c1;
   // 4 a [b..a1] [c..b1] c1.
   double best = eps_;
   int type = -1, bx = 0, by = 0, bz = 0;
   for (int x = 0; x < m; ++x) {
-    const int a = at(pos[x]), a1 = at(pos[x] + 1);
-    const double d_x = d_(a, a1);
+    const int a = from[x], a1 = to[x];
     for (int y = x + 1; y < m; ++y) {
-      const int b = at(pos[y]), b1 = at(pos[y] + 1);
-      const double d_xy = d_x + d_(b, b1);
+      const int b = from[y], b1 = to[y];
+      const double d_xy = len[x] + len[y];
       const double d_ab = d_(a, b), d_ab1 = d_(a, b1), d_a1b1 = d_(a1, b1);
       if (d_xy - d_ab - d_a1b1 > best) {
         best = d_xy - d_ab - d_a1b1;
@@ -410,8 +416,8 @@ bool LinKernighan::long_edge_move(int m) {
         by = y;
       }
       for (int z = y + 1; z < m; ++z) {
-        const int c = at(pos[z]), c1 = at(pos[z] + 1);
-        const double removed = d_xy + d_(c, c1);
+        const int c = from[z], c1 = to[z];
+        const double removed = d_xy + len[z];
         const double added[4] = {d_ab1 + d_(c, a1) + d_(b, c1), d_ab1 + d_(c, b) + d_(a1, c1),
                                  d_(a, c) + d_a1b1 + d_(b, c1), d_ab + d_(a1, c) + d_(b1, c1)};
         for (int t = 0; t < 4; ++t) {
@@ -427,8 +433,7 @@ bool LinKernighan::long_edge_move(int m) {
     }
   }
   if (type < 0) return false;
-  const int a = at(pos[bx]), a1 = at(pos[bx] + 1), b = at(pos[by]), b1 = at(pos[by] + 1);
-  const int c = at(pos[bz]), c1 = at(pos[bz] + 1);
+  const int a = from[bx], a1 = to[bx], b = from[by], b1 = to[by], c = from[bz], c1 = to[bz];
   // reverse(a1, c) turns [a1..b] [b1..c] into [c..b1] [b..a1]; the others turn pieces back.
   switch (type) {
     case 0:
