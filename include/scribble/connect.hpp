@@ -18,8 +18,11 @@ struct ConnectOptions {
   // For Style::kTsp. Unless tour.max_kicks is set (>= 0), the solver makes
   // tour.kicks_per_point * n kicks, at most kMaxKicksFromPoints, so the tour does not depend on
   // the machine's speed; tour.time_limit is then only a cap (a 1,000,000-point stipple tour
-  // takes ~45 s on a 2-core machine, the A4 job's ~250,000-point one ~20 s).
-  TourOptions tour = capped_tour(60.0, 2.0);
+  // takes ~45 s on a 2-core machine, the A4 job's ~250,000-point one ~20 s). All 2 kicks per
+  // point are cheap ones: 0.52 s instead of 1.81 s on 10,000 points with TourOptions' default
+  // (1.5 of them LK-repaired), for a tour 0.39 % longer (docs/tsp.md, "Kicks from the point
+  // count").
+  TourOptions tour = capped_tour(60.0, 2.0, 2.0);
   ProgressCallback progress;
   // Throws OptionError naming the field (the tour's time_limit, max_kicks, ...).
   void validate() const;

@@ -30,6 +30,11 @@ struct TourOptions {
   // depend on the machine's speed and time_limit is only a cap. In [0, 1e6]; 0 = no count from
   // the points.
   double kicks_per_point = 0.0;
+  // The first cheap_kicks_per_point * n kicks are cheap ones (segment- and neighbour-local,
+  // repaired by 3-opt and a breadth-1 LK continuation: ~20x as many per second as the later
+  // kicks, which the backtracking LK step repairs). Cheap kicks win at short budgets; 0.5 per
+  // point was best at 1 s on 10,000 cities and level from 10 s (docs/tsp.md). In [0, 1e6].
+  double cheap_kicks_per_point = 0.5;
   // The first local search (and the seam search of the two halves, see threads) by 3-opt moves
   // with a breadth-1 Lin-Kernighan continuation instead of the backtracking LK step: about
   // 1/3 of its time, for a tour ~0.15 % longer before the kicks (camera stipples, 250,000
@@ -52,12 +57,14 @@ inline constexpr std::int64_t kMaxKicksFromPoints = 150'000;
 // kicks_per_point * points up to kMaxKicksFromPoints; -1 when only time_limit ends the kicks.
 std::int64_t kick_count(const TourOptions& options, std::size_t points);
 
-// Default options with a different time limit and kicks per point (for option structs that
-// embed TourOptions).
-inline TourOptions capped_tour(double seconds, double kicks_per_point = 0.0) {
+// Default options with a different time limit, kicks per point and cheap kicks per point (for
+// option structs that embed TourOptions).
+inline TourOptions capped_tour(double seconds, double kicks_per_point = 0.0,
+                               double cheap_kicks_per_point = TourOptions{}.cheap_kicks_per_point) {
   TourOptions t;
   t.time_limit = seconds;
   t.kicks_per_point = kicks_per_point;
+  t.cheap_kicks_per_point = cheap_kicks_per_point;
   return t;
 }
 

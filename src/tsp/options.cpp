@@ -15,6 +15,9 @@ void TourOptions::validate() const {
   if (!(kicks_per_point >= 0.0) || kicks_per_point > 1e6) {
     throw OptionError("kicks_per_point", "must be a number in [0, 1e6]");
   }
+  if (!(cheap_kicks_per_point >= 0.0) || cheap_kicks_per_point > 1e6) {
+    throw OptionError("cheap_kicks_per_point", "must be a number in [0, 1e6]");
+  }
   if (threads < 0 || threads > limits::kMaxThreads) {
     throw OptionError("threads", "must be 0 (one per core).." +
                                      std::to_string(limits::kMaxThreads) + ", got " +

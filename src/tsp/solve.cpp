@@ -1,10 +1,10 @@
 // Tour solver pipeline: duplicate removal, quadrant-nearest candidate lists (k-d tree, with
 // reverse neighbours below 50,000 cities), greedy edge matching, 3-opt + Lin-Kernighan local
 // search (sequential 3-opt + backtracking LK step) with don't-look bits, then chained local
-// search (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): 2n cheap double-bridge kicks
-// (alternately segment-local and neighbour-local, repaired by 3-opt + a breadth-1 LK
-// continuation), then segment kicks repaired by the full LK step (one-sided for the first 6n),
-// until the time budget or the kick count runs out; a final pass removes any crossing.
+// search (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): cheap double-bridge kicks
+// (n / 2 by default; alternately segment-local and neighbour-local, repaired by 3-opt + a
+// breadth-1 LK continuation), then segment kicks repaired by the full LK step (one-sided for the
+// first 6n), until the time budget or the kick count runs out; a final pass removes any crossing.
 //
 // Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
 //
@@ -50,7 +50,6 @@ constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a ra
 // LK breadth at the first two levels: first local search, kick repair.
 constexpr int kInitBreadth[2] = {3, 1};
 constexpr int kKickBreadth[2] = {5, 3};
-constexpr int kCheapKicksPerCity = 2;  // cheap kicks before the LK kicks
 // Of the LK kicks, the first 6 per city repair with a one-sided LK step (t2 = next(t1) only):
 // ~1.4x the kicks per second, which wins until the tour stagnates; then both sides.
 constexpr int kOneSidedKicksPerCity = 6;
@@ -233,7 +232,7 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
   return search.length();
 }
 
-// Step 4, the kick schedule: first kCheapKicksPerCity * n kicks of the old, cheap kind
+// Step 4, the kick schedule: first options.cheap_kicks_per_point * n kicks of the cheap kind
 // (alternately segment-local and neighbour-local, repaired by 3-opt + the breadth-1
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
@@ -244,7 +243,7 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
                            double limit, const std::atomic<bool>* stop = nullptr) {
-  const std::int64_t cheap_kicks = kCheapKicksPerCity * static_cast<std::int64_t>(n);
+  const auto cheap_kicks = static_cast<std::int64_t>(options.cheap_kicks_per_point * n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
       kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));

@@ -188,12 +188,13 @@ TEST(ConnectTest, DegenerateInputs) {
 }
 
 // The tsp style's tour makes 2 kicks per point by default (TourOptions::kicks_per_point, at
-// most kMaxKicksFromPoints), so it does not depend on the machine's speed; an explicit
-// max_kicks wins.
+// most kMaxKicksFromPoints), all cheap ones, so it does not depend on the machine's speed; an
+// explicit max_kicks wins.
 TEST(ConnectTest, TspMakesTwoKicksPerPoint) {
   const auto p = random_points(200, 5, 100.0, 80.0);
   ConnectOptions o;
   EXPECT_EQ(o.tour.kicks_per_point, 2.0);
+  EXPECT_EQ(o.tour.cheap_kicks_per_point, 2.0);
   EXPECT_EQ(o.tour.max_kicks, -1);
   o.tour.time_limit = 1000.0;
   for (const std::int64_t kicks : {std::int64_t{-1}, std::int64_t{50}}) {
@@ -202,6 +203,7 @@ TEST(ConnectTest, TspMakesTwoKicksPerPoint) {
     TourOptions t;
     t.time_limit = 1000.0;
     t.max_kicks = kicks < 0 ? 400 : kicks;
+    t.cheap_kicks_per_point = 2.0;
     const std::vector<int> order = solve_tour(p, t);
     ASSERT_EQ(d.lines.size(), 1u);
     ASSERT_EQ(d.lines[0].points.size(), order.size());

@@ -157,33 +157,39 @@ TEST(Tour, QualityOnUniformPoints) {
   // above; 3-opt + LK with kicks should be within ~8% of the asymptotic value.
   const int n = 2000;
   const auto p = random_points(n, 21);
-  // 2n cheap kicks, then LK-repaired ones.
+  // n / 2 cheap kicks, then LK-repaired ones.
   const TourResult r = solve_tour_result(p, fixed_kicks(5000));
   const double bhh = 0.7124 * std::sqrt(n * 1000.0 * 1000.0);
   EXPECT_LT(r.length, 1.08 * bhh);
   EXPECT_LE(r.length, r.initial_length);
   EXPECT_EQ(r.kicks, 5000);
-  // The LK kicks pay off: more of them give a shorter tour.
-  const TourResult cheap = solve_tour_result(p, fixed_kicks(2 * n));
-  EXPECT_LT(r.length, cheap.length);
+  // The LK kicks pay off: more of them give a shorter tour, and as many cheap ones a longer one.
+  const TourResult fewer = solve_tour_result(p, fixed_kicks(2 * n));
+  EXPECT_LT(r.length, fewer.length);
+  TourOptions all_cheap = fixed_kicks(5000);
+  all_cheap.cheap_kicks_per_point = 2.5;
+  EXPECT_LT(r.length, solve_tour_result(p, all_cheap).length);
 }
 
 TEST(Tour, DeterministicForSeedAndKicks) {
   const auto p = random_points(2000, 31);
-  // 2000 cities: the first 4000 kicks are cheap ones, the rest LK-repaired.
+  // 2000 cities: the first 1000 kicks are cheap ones, the rest LK-repaired.
   const auto a = solve_tour(p, fixed_kicks(4500, 9));
   const auto b = solve_tour(p, fixed_kicks(4500, 9));
   EXPECT_EQ(a, b);
-  // A timed run is reproduced by the kick count it reports, in either kick phase.
+  // A timed run is reproduced by the kick count it reports, in either kick phase (4000 cheap
+  // kicks here: a release build ends 0.05 s among them, 0.25 s after them).
   for (double limit : {0.05, 0.25}) {
     TourOptions timed;
     timed.time_limit = limit;
     timed.seed = 4;
+    timed.cheap_kicks_per_point = 2.0;
     const TourResult r = solve_tour_result(p, timed);
-    const auto again = solve_tour(p, fixed_kicks(r.kicks, 4));
-    EXPECT_EQ(r.order, again) << limit << " s, " << r.kicks << " kicks";
+    TourOptions fixed = fixed_kicks(r.kicks, 4);
+    fixed.cheap_kicks_per_point = 2.0;
+    EXPECT_EQ(r.order, solve_tour(p, fixed)) << limit << " s, " << r.kicks << " kicks";
   }
-  // 400 cities: 800 cheap kicks, 2400 one-sided LK kicks, then two-sided ones.
+  // 400 cities: 200 cheap kicks, 2400 one-sided LK kicks, then two-sided ones.
   const auto q = random_points(400, 32);
   EXPECT_EQ(solve_tour(q, fixed_kicks(3300, 2)), solve_tour(q, fixed_kicks(3300, 2)));
   TourOptions timed;
@@ -208,6 +214,7 @@ TEST(Tour, KicksPerPoint) {
   EXPECT_EQ(TourOptions().kicks_per_point, 0.0);  // scribble tsp: the time budget only
   o.max_kicks = -1;
   o.kicks_per_point = 1e6;
+  o.cheap_kicks_per_point = 1e6;  // all cheap: 150,000 LK kicks would take seconds
   EXPECT_EQ(solve_tour_result(p, o).kicks, kMaxKicksFromPoints);
   o.max_kicks = kMaxKicksFromPoints + 1;
   EXPECT_EQ(solve_tour_result(p, o).kicks, kMaxKicksFromPoints + 1);
@@ -297,6 +304,9 @@ TEST(Tour, RejectsBadInput) {
   for (double bad_kpp : {-1.0, std::nan(""), 1e7}) {
     o = TourOptions{};
     o.kicks_per_point = bad_kpp;
+    EXPECT_THROW(solve_tour(random_points(10, 1), o), Error) << bad_kpp;
+    o = TourOptions{};
+    o.cheap_kicks_per_point = bad_kpp;
     EXPECT_THROW(solve_tour(random_points(10, 1), o), Error) << bad_kpp;
   }
   std::vector<Point> bad = random_points(10, 1);
