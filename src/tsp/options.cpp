@@ -1,5 +1,6 @@
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "scribble/error.hpp"
 #include "scribble/limits.hpp"
@@ -12,11 +13,9 @@ void TourOptions::validate() const {
     throw OptionError("time_limit", "must be a number of seconds in [0, 1e6]");
   }
   if (max_kicks < -1) throw OptionError("max_kicks", "must be -1 (no limit) or a count >= 0");
-  if (!(kicks_per_point >= 0.0) || kicks_per_point > 1e6) {
-    throw OptionError("kicks_per_point", "must be a number in [0, 1e6]");
-  }
-  if (!(cheap_kicks_per_point >= 0.0) || cheap_kicks_per_point > 1e6) {
-    throw OptionError("cheap_kicks_per_point", "must be a number in [0, 1e6]");
+  for (const auto& [value, field] : {std::pair{kicks_per_point, "kicks_per_point"},
+                                     std::pair{cheap_kicks_per_point, "cheap_kicks_per_point"}}) {
+    if (!(value >= 0.0) || value > 1e6) throw OptionError(field, "must be a number in [0, 1e6]");
   }
   if (threads < 0 || threads > limits::kMaxThreads) {
     throw OptionError("threads", "must be 0 (one per core).." +

@@ -185,8 +185,9 @@ TEST(Tour, DeterministicForSeedAndKicks) {
     timed.seed = 4;
     timed.cheap_kicks_per_point = 2.0;
     const TourResult r = solve_tour_result(p, timed);
-    TourOptions fixed = fixed_kicks(r.kicks, 4);
-    fixed.cheap_kicks_per_point = 2.0;
+    TourOptions fixed = timed;
+    fixed.max_kicks = r.kicks;
+    fixed.time_limit = 1000.0;
     EXPECT_EQ(r.order, solve_tour(p, fixed)) << limit << " s, " << r.kicks << " kicks";
   }
   // 400 cities: 200 cheap kicks, 2400 one-sided LK kicks, then two-sided ones.
