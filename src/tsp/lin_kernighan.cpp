@@ -374,7 +374,9 @@ bool LinKernighan::kick(Rng& rng, int max_segment) {
   const int span = std::min(max_segment, (n - 2) / 3);
   if (span < 1) return false;
   const int l1 = 1 + rng.below(span), l2 = 1 + rng.below(span), l3 = 1 + rng.below(span);
-  const int p = rng.below(n);
+  const int p = kick_focus_.empty()
+                    ? rng.below(n)
+                    : tour_.index(kick_focus_[rng.below(static_cast<int>(kick_focus_.size()))]);
   auto at = [&](int i) { return tour_.at((p + i) % n); };
   return double_bridge(at(0), at(l1), at(l1 + l2), at(l1 + l2 + l3));
 }
@@ -470,8 +472,12 @@ bool LinKernighan::walk_kick(Rng& rng, int steps) {
   const int n = tour_.size();
   if (n < 8) return false;
   int c[4];
-  c[0] = rng.below(n);
-  if (!kick_city_.empty()) c[0] = kick_city_[c[0]];
+  if (kick_focus_.empty()) {
+    c[0] = rng.below(n);
+    if (!kick_city_.empty()) c[0] = kick_city_[c[0]];
+  } else {
+    c[0] = kick_focus_[rng.below(static_cast<int>(kick_focus_.size()))];
+  }
   for (int i = 1; i < 4; ++i) {
     int cur = c[0];
     for (int s = 0; s < steps; ++s) {

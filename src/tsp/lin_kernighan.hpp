@@ -73,6 +73,10 @@ class LinKernighan {
   // mapped through it (the caller renumbers the cities and passes the inverse, so the kicks,
   // and hence the tours, do not depend on the numbering).
   void set_kick_cities(std::vector<int> city) { kick_city_ = std::move(city); }
+  // With `cities` not empty, every kick starts at one of them, drawn uniformly (a segment
+  // kick at its tour position, a walk kick at it): kicks aimed at a part of the tour, such as
+  // the seam where two separately kicked halves were joined. Empty: anywhere (the default).
+  void set_kick_focus(std::vector<int> cities) { kick_focus_ = std::move(cities); }
   double length() const { return length_; }
   // The best 2-opt or pure 3-opt move (segment swap, either or both segments reversed) whose
   // removed edges are among the `m` longest of the tour, made if it shortens the tour; its
@@ -160,6 +164,7 @@ class LinKernighan {
   std::deque<int> queue_;
   std::vector<char> queued_;
   std::vector<int> kick_city_;
+  std::vector<int> kick_focus_;
   bool logging_ = false;
   bool use_lk_ = true;
   bool lk_both_sides_ = true;

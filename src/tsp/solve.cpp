@@ -69,6 +69,12 @@ constexpr double kProbeFactor = 25.0;
 constexpr int kLongEdges = 50;
 constexpr int kLongEdgeRounds = 100;
 constexpr std::int64_t kLongEdgeMinKicks = 1000;
+// After the halves are joined, kicks that start at the seam's cities (those with a candidate
+// across the cut), which the halves' kicks never reached: this share of the kick phase's time
+// (from the split to the time limit) in a timed run; in a run of K kicks, the share of K that
+// one thread makes in that time while two make the rest at the same rate (K / 39). On 10^5
+// cities at 10-30 s, uniform -0.06 %, clustered -0.06 %, drilling-like -0.26 % (docs/tsp.md).
+constexpr double kSeamShare = 0.05;
 // What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
 // kicks stop this share of the construction's measured time early to leave room for it (both
 // are O(n): 0.5-1 s after 6-9 s of construction at 10^6 cities on the 2-core reference machine).
@@ -237,33 +243,43 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
-// step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. Stops after `max_kicks`
+// step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. The schedule starts at
+// kick number `first_kick` (the seam kicks continue the halves'). Stops after `max_kicks`
 // kicks (unless < 0) or when the seconds since `start` exceed `limit`; reports progress
 // 0.2..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
-                           double limit, const std::atomic<bool>* stop = nullptr) {
+                           double limit, const std::atomic<bool>* stop = nullptr,
+                           std::int64_t first_kick = 0) {
   const auto cheap_kicks = static_cast<std::int64_t>(options.cheap_kicks_per_point * n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
       kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
-  search.set_search(false);
+  const auto set_phase = [&](std::int64_t kick) {
+    if (kick < cheap_kicks) {
+      search.set_search(false);
+    } else {
+      const bool both_sides = kick >= cheap_kicks + one_sided_kicks;
+      search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
+    }
+  };
+  set_phase(first_kick);
 
   const std::int64_t relink_every = std::max<std::int64_t>(n, kLongEdgeMinKicks);
+  const std::int64_t end = max_kicks < 0 ? -1 : first_kick + max_kicks;
   detail::Rng rng(options.seed);
-  std::int64_t kicks = 0;
-  while (max_kicks < 0 || kicks < max_kicks) {
+  std::int64_t kicks = first_kick;
+  while (end < 0 || kicks < end) {
     const double elapsed = seconds_since(start);
     if (elapsed >= limit) break;
-    if ((kicks & 255) == 0) {
+    if (((kicks - first_kick) & 255) == 0) {
       if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
       double f = limit > 0.0 ? elapsed / limit : 1.0;
-      if (max_kicks > 0) {
-        f = std::max(f, static_cast<double>(kicks) / static_cast<double>(max_kicks));
-      }
+      if (end > 0) f = std::max(f, static_cast<double>(kicks) / static_cast<double>(end));
       report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
     }
-    if (kicks > 0 && kicks % relink_every == 0) relink_long_edges(search, n);
+    if (kicks > first_kick && kicks % relink_every == 0) relink_long_edges(search, n);
+    if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) set_phase(kicks);
     if (kicks < cheap_kicks) {
       // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
       // tour-distant parts that are close in the plane.
@@ -273,15 +289,11 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
         search.kick(rng, kKickSegment);
       }
     } else {
-      if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) {
-        const bool both_sides = kicks >= cheap_kicks + one_sided_kicks;
-        search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
-      }
       search.kick(rng, lk_segment);
     }
     ++kicks;
   }
-  return kicks;
+  return kicks - first_kick;
 }
 
 // ---- Two halves at once ------------------------------------------------------------------
@@ -291,7 +303,8 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
 // first local search, which also mends the cut, then the half's share of the kicks, a seed
 // each); the two cycles are then joined by the
 // cheapest exchange of one edge each among candidate pairs across the cut, and the cities with
-// a candidate across it are searched again. The tour does not depend on the thread count.
+// a candidate across it are searched again; last, kSeamShare of the kicks start at those
+// cities (the seam's). The tour does not depend on the thread count.
 
 struct Half {
   std::vector<int> cities;    // in tour order (the caller's numbering)
@@ -387,24 +400,48 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
   for (int i = 0; i < n / 2; ++i) side[by_x[i]] = 0;
   Half halves[2];
   for (int c : order) halves[side[c]].cities.push_back(c);
+  // The seam's kicks (see kSeamShare): in a counted run K / 39 of them, in a timed one the
+  // time from halves_limit on.
+  const std::int64_t seam_kicks =
+      max_kicks < 0 ? -1
+                    : static_cast<std::int64_t>(std::llround(static_cast<double>(max_kicks) *
+                                                             kSeamShare / (2.0 - kSeamShare)));
+  const double split_at = seconds_since(start);
+  const double halves_limit = split_at + (limit - split_at) * (1.0 - kSeamShare);
+  const std::int64_t halves_kicks = max_kicks < 0 ? -1 : max_kicks - seam_kicks;
   const std::int64_t share =
-      max_kicks < 0 ? -1 : max_kicks * static_cast<std::int64_t>(halves[0].cities.size()) / n;
-  const std::int64_t budgets[2] = {share, max_kicks < 0 ? -1 : max_kicks - share};
+      max_kicks < 0 ? -1 : halves_kicks * static_cast<std::int64_t>(halves[0].cities.size()) / n;
+  const std::int64_t budgets[2] = {share, max_kicks < 0 ? -1 : halves_kicks - share};
+  const int threads = detail::thread_count(options.threads, 2);
+  // On one thread the halves run one after the other, so each gets its share of the time.
+  const double half_limits[2] = {
+      threads > 1
+          ? halves_limit
+          : split_at + (halves_limit - split_at) * static_cast<double>(halves[0].cities.size()) / n,
+      halves_limit};
   std::atomic<bool> stop{false};
-  detail::parallel_chunks(
-      2, detail::thread_count(options.threads, 2), [&](int, std::size_t begin, std::size_t end) {
-        for (std::size_t h = begin; h < end; ++h) {
-          TourOptions o = options;
-          o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
-          if (h != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
-          try {
-            solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, limit, stop);
-          } catch (...) {
-            stop = true;  // the other half stops too
-            throw;
-          }
-        }
-      });
+  detail::parallel_chunks(2, threads, [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t h = begin; h < end; ++h) {
+      TourOptions o = options;
+      o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
+      if (h != 0) {
+        o.progress = {};  // one thread reports (callbacks need not be thread-safe)
+      } else if (options.progress) {
+        // The halves' kicks end at 1 - kSeamShare of the kick phase; the seam's take the rest.
+        o.progress = [&options](const Progress& p) {
+          Progress q = p;
+          if (q.fraction > 0.2) q.fraction = 0.2 + (q.fraction - 0.2) * (1.0 - kSeamShare);
+          return options.progress(q);
+        };
+      }
+      try {
+        solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, half_limits[h], stop);
+      } catch (...) {
+        stop = true;  // the other half stops too
+        throw;
+      }
+    }
+  });
   kicks = halves[0].kicks + halves[1].kicks;
   std::vector<int> seam;
   for (int c = 0; c < n; ++c) {
@@ -420,6 +457,12 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
                               candidates.nbr, candidates.k, eps, probe_limit(n));
   joined.push_cities(seam);
   search_queued(joined, options, [](std::size_t) {});
+  if (max_kicks != 0 && !seam.empty()) {
+    TourOptions o = options;
+    o.seed = options.seed + 0x9E3779B97F4A7C15ull * 3;
+    joined.set_kick_focus(seam);
+    kicks += kick_schedule(joined, n, o, seam_kicks, start, limit, nullptr, kicks);
+  }
   if (max_kicks == 0) {
     initial_length = joined.length();
   } else {

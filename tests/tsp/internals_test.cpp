@@ -1,6 +1,7 @@
 // Solver internals: the array tour's reversal semantics, k-d tree neighbour lists against
 // brute force, the greedy construction, the uncrossing pass on tours that do cross, the
-// EUC_2D rounding, and the long-edge moves on blocks the neighbour lists do not connect.
+// EUC_2D rounding, the long-edge moves on blocks the neighbour lists do not connect, and kicks
+// aimed at a part of the tour.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -304,6 +305,54 @@ TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
       for (int i = 0; i < 1500; ++i) ASSERT_EQ(sorted[i], i);
     }
   }
+}
+
+// Kicks aimed at a set of cities (the seam of the halves' join) change the tour only near
+// them: focused on the left tenth of a uniform square, 3,000 cheap and LK-repaired kicks leave
+// every tour edge of the right half in place, where as many unfocused kicks change many.
+TEST(LinKernighan, FocusedKicksChangeTheTourOnlyNearTheFocus) {
+  const int n = 4000;
+  const auto p = random_points(n, 17);  // in a square of side 1000
+  const Metric d(MetricKind::euclid, p);
+  const auto nbr = quadrant_neighbors(p, 10, 2);
+  const auto start = greedy_tour(p, d, nbr, 10);
+  std::vector<int> focus;
+  for (int c = 0; c < n; ++c) {
+    if (p[c].x < 100.0) focus.push_back(c);
+  }
+  // The edges between two cities of the right half, as sorted pairs.
+  auto right_edges = [&](const std::vector<int>& order) {
+    std::vector<std::pair<int, int>> edges;
+    for (int i = 0; i < n; ++i) {
+      const int a = order[i], b = order[(i + 1) % n];
+      if (p[a].x > 500.0 && p[b].x > 500.0) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::sort(edges.begin(), edges.end());
+    return edges;
+  };
+  std::vector<std::pair<int, int>> before, focused, anywhere;
+  for (const bool aimed : {true, false}) {
+    LinKernighan search(d, start, nbr, 10, 1e-7, n);
+    search.set_search(true, 5, 3);
+    search.push_all();
+    search.run([](std::size_t) {});
+    before = right_edges(search.order());
+    if (aimed) search.set_kick_focus(focus);
+    Rng rng(5);
+    int kept = 0;
+    for (int i = 0; i < 3000; ++i) {
+      if (i == 1500) search.set_search(false);
+      kept += i % 2 == 0 ? search.kick(rng, 50) : search.walk_kick(rng, 1);
+    }
+    EXPECT_GT(kept, 20);  // measured: 40 focused (on ~400 cities), more anywhere
+    EXPECT_NEAR(search.length(), closed_length(d, search.order()), 1e-6 * search.length());
+    (aimed ? focused : anywhere) = right_edges(search.order());
+  }
+  EXPECT_EQ(focused, before);
+  std::vector<std::pair<int, int>> changed;
+  std::set_difference(before.begin(), before.end(), anywhere.begin(), anywhere.end(),
+                      std::back_inserter(changed));
+  EXPECT_GT(changed.size(), 100u);
 }
 
 // Six blocks of 12 x 12 grid points in a row, far apart, each visited in a serpentine but the

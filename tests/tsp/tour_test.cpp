@@ -267,9 +267,9 @@ TEST(Tour, ProgressAndCancellation) {
 }
 
 // From 50,000 cities the kicks run on two halves of the instance at once, then the halves are
-// joined and the cities along the cut searched again: the same tour for one thread and two, a
-// permutation without crossings, every kick asked for made, and shorter than the first local
-// search left it.
+// joined, the cities along the cut searched again and kicked (a share of the kicks): the same
+// tour for one thread and two, a permutation without crossings, every kick asked for made,
+// shorter than the first local search left it, with progress that never goes back.
 TEST(Tour, LargeInstancesKickOnTwoHalvesTheSameForAnyThreadCount) {
   const int n = 60000;
   const auto p = random_points(n, 51);
@@ -277,7 +277,16 @@ TEST(Tour, LargeInstancesKickOnTwoHalvesTheSameForAnyThreadCount) {
   o.threads = 1;
   const TourResult one = solve_tour_result(p, o);
   o.threads = 2;
+  double last = -1.0;
+  bool monotone = true;
+  o.progress = [&](const Progress& pr) {
+    monotone = monotone && pr.fraction >= last;
+    last = pr.fraction;
+    return true;
+  };
   const TourResult two = solve_tour_result(p, o);
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
   ASSERT_TRUE(is_permutation(two.order, p.size()));
   EXPECT_EQ(one.order, two.order);
   EXPECT_EQ(two.kicks, n / 2);
