@@ -374,9 +374,7 @@ bool LinKernighan::kick(Rng& rng, int max_segment) {
   const int span = std::min(max_segment, (n - 2) / 3);
   if (span < 1) return false;
   const int l1 = 1 + rng.below(span), l2 = 1 + rng.below(span), l3 = 1 + rng.below(span);
-  const int p = kick_focus_.empty()
-                    ? rng.below(n)
-                    : tour_.index(kick_focus_[rng.below(static_cast<int>(kick_focus_.size()))]);
+  const int p = kick_focus_.empty() ? rng.below(n) : tour_.index(random_focus_city(rng));
   auto at = [&](int i) { return tour_.at((p + i) % n); };
   return double_bridge(at(0), at(l1), at(l1 + l2), at(l1 + l2 + l3));
 }
@@ -476,7 +474,7 @@ bool LinKernighan::walk_kick(Rng& rng, int steps) {
     c[0] = rng.below(n);
     if (!kick_city_.empty()) c[0] = kick_city_[c[0]];
   } else {
-    c[0] = kick_focus_[rng.below(static_cast<int>(kick_focus_.size()))];
+    c[0] = random_focus_city(rng);
   }
   for (int i = 1; i < 4; ++i) {
     int cur = c[0];

@@ -121,6 +121,10 @@ class LinKernighan {
       queue_.push_back(c);
     }
   }
+  // A city of the kick focus (set_kick_focus, not empty), drawn uniformly.
+  int random_focus_city(Rng& rng) const {
+    return kick_focus_[rng.below(static_cast<int>(kick_focus_.size()))];
+  }
   bool improve(int t1);
   // Lin-Kernighan continuation (breadth 1) from the best open two-flip state: keeps flipping
   // while the partial gain is positive, up to kMaxDepth exchanges, then keeps the best closed

@@ -79,6 +79,9 @@ constexpr double kSeamShare = 0.05;
 // kicks stop this share of the construction's measured time early to leave room for it (both
 // are O(n): 0.5-1 s after 6-9 s of construction at 10^6 cities on the 2-core reference machine).
 constexpr double kTailShare = 0.2;
+// The tour's progress fractions: construction reports up to 0.1, the first local search
+// 0.1..kKickProgress, the kicks kKickProgress..1.
+constexpr double kKickProgress = 0.2;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -222,8 +225,8 @@ void relink_long_edges(detail::LinKernighan& search, int n) {
 }
 
 // Step 3, first local search: every city queued, search_queued, then relink_long_edges.
-// Reports progress 0.1..0.2; throws Cancelled once `stop` (if given) is set; returns the tour
-// length.
+// Reports progress 0.1..kKickProgress; throws Cancelled once `stop` (if given) is set; returns the
+// tour length.
 double first_local_search(detail::LinKernighan& search, int n, const TourOptions& options,
                           const std::atomic<bool>* stop = nullptr) {
   search.push_all();
@@ -231,7 +234,7 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
   search_queued(search, options, [&](std::size_t queued) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) throw Cancelled();
     const double done = 1.0 - static_cast<double>(queued) / n;
-    shown = std::max(shown, 0.1 + 0.1 * std::clamp(done, 0.0, 1.0));
+    shown = std::max(shown, 0.1 + (kKickProgress - 0.1) * std::clamp(done, 0.0, 1.0));
     report_progress(options.progress, "tour", shown);
   });
   relink_long_edges(search, n);
@@ -246,7 +249,7 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
 // step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. The schedule starts at
 // kick number `first_kick` (the seam kicks continue the halves'). Stops after `max_kicks`
 // kicks (unless < 0) or when the seconds since `start` exceed `limit`; reports progress
-// 0.2..1. Returns the kicks made.
+// kKickProgress..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
                            double limit, const std::atomic<bool>* stop = nullptr,
@@ -276,7 +279,8 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
       if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
       double f = limit > 0.0 ? elapsed / limit : 1.0;
       if (end > 0) f = std::max(f, static_cast<double>(kicks) / static_cast<double>(end));
-      report_progress(options.progress, "tour", 0.2 + 0.8 * std::min(f, 1.0));
+      report_progress(options.progress, "tour",
+                      kKickProgress + (1.0 - kKickProgress) * std::min(f, 1.0));
     }
     if (kicks > first_kick && kicks % relink_every == 0) relink_long_edges(search, n);
     if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) set_phase(kicks);
@@ -400,18 +404,18 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
   for (int i = 0; i < n / 2; ++i) side[by_x[i]] = 0;
   Half halves[2];
   for (int c : order) halves[side[c]].cities.push_back(c);
-  // The seam's kicks (see kSeamShare): in a counted run K / 39 of them, in a timed one the
-  // time from halves_limit on.
-  const std::int64_t seam_kicks =
-      max_kicks < 0 ? -1
-                    : static_cast<std::int64_t>(std::llround(static_cast<double>(max_kicks) *
-                                                             kSeamShare / (2.0 - kSeamShare)));
+  // A counted run gives K / 39 of its K kicks to the seam (see kSeamShare) and the rest to the
+  // halves by their sizes; a timed one the time from halves_limit on.
+  std::int64_t seam_kicks = -1;
+  std::int64_t budgets[2] = {-1, -1};
+  if (max_kicks >= 0) {
+    seam_kicks = std::llround(static_cast<double>(max_kicks) * kSeamShare / (2.0 - kSeamShare));
+    const std::int64_t halves_kicks = max_kicks - seam_kicks;
+    budgets[0] = halves_kicks * static_cast<std::int64_t>(halves[0].cities.size()) / n;
+    budgets[1] = halves_kicks - budgets[0];
+  }
   const double split_at = seconds_since(start);
   const double halves_limit = split_at + (limit - split_at) * (1.0 - kSeamShare);
-  const std::int64_t halves_kicks = max_kicks < 0 ? -1 : max_kicks - seam_kicks;
-  const std::int64_t share =
-      max_kicks < 0 ? -1 : halves_kicks * static_cast<std::int64_t>(halves[0].cities.size()) / n;
-  const std::int64_t budgets[2] = {share, max_kicks < 0 ? -1 : halves_kicks - share};
   const int threads = detail::thread_count(options.threads, 2);
   // On one thread the halves run one after the other, so each gets its share of the time.
   const double half_limits[2] = {
@@ -430,7 +434,9 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
         // The halves' kicks end at 1 - kSeamShare of the kick phase; the seam's take the rest.
         o.progress = [&options](const Progress& p) {
           Progress q = p;
-          if (q.fraction > 0.2) q.fraction = 0.2 + (q.fraction - 0.2) * (1.0 - kSeamShare);
+          if (q.fraction > kKickProgress) {
+            q.fraction = kKickProgress + (q.fraction - kKickProgress) * (1.0 - kSeamShare);
+          }
           return options.progress(q);
         };
       }
@@ -460,7 +466,7 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
   if (max_kicks != 0 && !seam.empty()) {
     TourOptions o = options;
     o.seed = options.seed + 0x9E3779B97F4A7C15ull * 3;
-    joined.set_kick_focus(seam);
+    joined.set_kick_focus(std::move(seam));
     kicks += kick_schedule(joined, n, o, seam_kicks, start, limit, nullptr, kicks);
   }
   if (max_kicks == 0) {
