@@ -17,9 +17,12 @@ Runner add_tsp_command(CLI::App& app, const GlobalOptions& global) {
       "Prints 'NAME: n cities, length L (TYPE), S s, K kicks' on stdout (stderr when the tour\n"
       "goes to stdout). The length is under the file's own EDGE_WEIGHT_TYPE, one of\n" +
       edge_weight_list() +
-      ".\nThe tour depends only on (file, seed, kicks): below 50,000 cities, rerun with --kicks K\n"
-      "to reproduce a timed run exactly (from 50,000 the two halves a timed run kicks at once\n"
-      "each stop on the clock, so --kicks K gives another tour of the same kind).\n\n"
+      ".\nWith --kicks K the tour depends only on (file, seed, K), on any number of threads. A "
+      "timed\n"
+      "run on one thread below 50,000 cities is reproduced by --kicks K --threads 1. On two, a\n"
+      "timed run kicks two chains at once, merged every second (below 50,000 cities), or two\n"
+      "halves of the instance (from 50,000), each stopping on the clock, so --kicks K gives\n"
+      "another tour of the same kind.\n\n"
       "Examples:\n"
       "  scribble tsp pr2392.tsp --time 1\n"
       "  scribble tsp usa13509.tsp --time 10 --seed 7 -o usa13509.tour\n"
@@ -37,7 +40,8 @@ Runner add_tsp_command(CLI::App& app, const GlobalOptions& global) {
                   "Stop after this many kicks (default -1: only the time budget)");
   cmd->add_option("-o,--output", args->output,
                   "Write the tour as a TSPLIB .tour file (- = stdout)");
-  add_threads_option(*cmd, args->tour.threads);
+  cmd->add_option("--threads", args->tour.threads,
+                  "Threads (default 0: one per core); on two, a timed run's tour depends on it");
   return [cmd, args, &global] {
     if (!cmd->parsed()) return;
     args->tour.validate();

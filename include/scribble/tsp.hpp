@@ -42,7 +42,9 @@ struct TourOptions {
   bool quick_search = false;
   std::uint64_t seed = 1;
   // Worker threads (0 = one per core): from 50,000 cities the first local search and the kicks
-  // run on two halves of the instance at once (docs/tsp.md). The tour does not depend on it.
+  // run on two halves of the instance at once; below, a timed run (no kick count) on two
+  // threads runs two chains of kicks, merged every second (docs/tsp.md). The tour of a run
+  // with a kick count does not depend on it.
   int threads = 0;
   ProgressCallback progress;  // stage "tour"; returning false throws Cancelled
   void validate() const;

@@ -4,13 +4,15 @@
 // search (Martin, Otto & Felten 1991; Applegate, Cook & Rohe 2003): cheap double-bridge kicks
 // (n / 2 by default; alternately segment-local and neighbour-local, repaired by 3-opt + a
 // breadth-1 LK continuation), then segment kicks repaired by the full LK step (one-sided for the
-// first 6n), until the time budget or the kick count runs out; a final pass removes any crossing.
+// first 6n), until the time budget or the kick count runs out (a timed run on two threads runs
+// two such chains, merged by a partition crossover every second); a final pass removes any
+// crossing.
 //
 // Up to 12 distinct points are solved exactly (Held-Karp). See docs/tsp.md.
 //
 // Layout: solve() validates, merges duplicates and picks the solver; the heuristic one,
 // chained_lin_kernighan(), is its named steps (candidate_lists, greedy_tour,
-// first_local_search, kick_schedule), so another solver can be added beside it.
+// first_local_search, kick_schedule or two_chains), so another solver can be added beside it.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -24,6 +26,7 @@
 #include "scribble/error.hpp"
 #include "scribble/tsp.hpp"
 #include "tsp/construct.hpp"
+#include "tsp/crossover.hpp"
 #include "tsp/exact.hpp"
 #include "tsp/lin_kernighan.hpp"
 #include "tsp/metric.hpp"
@@ -75,6 +78,9 @@ constexpr std::int64_t kLongEdgeMinKicks = 1000;
 // one thread makes in that time while two make the rest at the same rate (K / 39). On 10^5
 // cities at 10-30 s, uniform -0.06 %, clustered -0.06 %, drilling-like -0.26 % (docs/tsp.md).
 constexpr double kSeamShare = 0.05;
+// Below kSplitCities a timed run on two threads runs two chains of kicks at once, merged by
+// a partition crossover after every epoch of this many seconds (see "Two chains at once").
+constexpr double kChainEpoch = 1.0;
 // What follows the kicks (the halves' join and seam search, the uncrossing) is not timed; the
 // kicks stop this share of the construction's measured time early to leave room for it (both
 // are O(n): 0.5-1 s after 6-9 s of construction at 10^6 cities on the 2-core reference machine).
@@ -176,6 +182,12 @@ double smallest_gain(const std::vector<Point>& points, const Metric& d) {
   return d.integral() ? 0.5 : 1e-10 * extent;
 }
 
+// The longest tentative reversal of the LK step on n cities (see kProbeFactor).
+int probe_limit(int n) {
+  return static_cast<int>(
+      std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
+}
+
 // The cities renumbered in tour order: city i of the renumbered instance is label[i].
 struct Renumbering {
   std::vector<int> label;    // new -> old
@@ -241,19 +253,30 @@ double first_local_search(detail::LinKernighan& search, int n, const TourOptions
   return search.length();
 }
 
+// Where a run of the kick schedule starts and stops.
+struct KickRun {
+  std::int64_t first_kick = 0;  // the schedule's number of its first kick
+  std::int64_t max_kicks = -1;  // kicks to make; < 0: until the time limit
+  std::chrono::steady_clock::time_point start;
+  double limit = 0.0;  // stop once this many seconds have passed since start
+  // Progress is the time since start over this (at least limit), or the share of the kicks
+  // made, whichever is further.
+  double progress_limit = 0.0;
+  const std::atomic<bool>* stop = nullptr;  // stop once set
+};
+
 // Step 4, the kick schedule: first options.cheap_kicks_per_point * n kicks of the cheap kind
 // (alternately segment-local and neighbour-local, repaired by 3-opt + the breadth-1
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
 // step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. The schedule starts at
-// kick number `first_kick` (the seam kicks continue the halves'). Stops after `max_kicks`
-// kicks (unless < 0) or when the seconds since `start` exceed `limit`; reports progress
-// kKickProgress..1. Returns the kicks made.
+// kick number run.first_kick (the seam kicks continue the halves', a chain its last epoch);
+// reports progress kKickProgress..1. Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
-                           std::int64_t max_kicks, std::chrono::steady_clock::time_point start,
-                           double limit, const std::atomic<bool>* stop = nullptr,
-                           std::int64_t first_kick = 0) {
+                           const KickRun& run) {
+  const std::int64_t first_kick = run.first_kick;
+  const double shown_limit = std::max(run.limit, run.progress_limit);
   const auto cheap_kicks = static_cast<std::int64_t>(options.cheap_kicks_per_point * n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
@@ -269,15 +292,15 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
   set_phase(first_kick);
 
   const std::int64_t relink_every = std::max<std::int64_t>(n, kLongEdgeMinKicks);
-  const std::int64_t end = max_kicks < 0 ? -1 : first_kick + max_kicks;
+  const std::int64_t end = run.max_kicks < 0 ? -1 : first_kick + run.max_kicks;
   detail::Rng rng(options.seed);
   std::int64_t kicks = first_kick;
   while (end < 0 || kicks < end) {
-    const double elapsed = seconds_since(start);
-    if (elapsed >= limit) break;
+    const double elapsed = seconds_since(run.start);
+    if (elapsed >= run.limit) break;
     if (((kicks - first_kick) & 255) == 0) {
-      if (stop != nullptr && stop->load(std::memory_order_relaxed)) break;
-      double f = limit > 0.0 ? elapsed / limit : 1.0;
+      if (run.stop != nullptr && run.stop->load(std::memory_order_relaxed)) break;
+      double f = shown_limit > 0.0 ? elapsed / shown_limit : 1.0;
       if (end > 0) f = std::max(f, static_cast<double>(kicks) / static_cast<double>(end));
       report_progress(options.progress, "tour",
                       kKickProgress + (1.0 - kKickProgress) * std::min(f, 1.0));
@@ -300,6 +323,60 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
   return kicks - first_kick;
 }
 
+// ---- Two chains at once ------------------------------------------------------------------
+// Below kSplitCities, in a timed run on two threads, the kicks run as two chains (Martin, Otto
+// & Felten's chained local search, twice) from the same tour, one thread each, seeds of their
+// own. After each epoch of kChainEpoch seconds the partition crossover of their tours (the
+// shorter one first) takes each part where they differ from the tour that is shorter there,
+// the offspring is searched again around the cities where it took the other's edges, and both
+// chains go on from it; their kicks continue the schedule where each left it. Most kept kicks
+// of the two chains change separate parts of the tour, so the offspring keeps most of both
+// (from ~60 % of their sum in the first second to nearly all later, 10^4 cities). A counted run
+// keeps one chain, so its tour stays the same on any thread count.
+
+std::vector<int> two_chains(std::vector<int> tour, const Metric& d, const Candidates& candidates,
+                            double eps, const std::vector<int>& kick_cities,
+                            const TourOptions& options, std::chrono::steady_clock::time_point start,
+                            double limit, std::int64_t& kicks) {
+  const int n = static_cast<int>(tour.size());
+  std::int64_t made[2] = {0, 0};
+  std::atomic<bool> stop{false};
+  for (std::uint64_t epoch = 0; seconds_since(start) < limit; ++epoch) {
+    const double epoch_end = std::min(limit, seconds_since(start) + kChainEpoch);
+    std::vector<int> tours[2];
+    double lengths[2] = {0.0, 0.0};
+    detail::parallel_chunks(2, 2, [&](int, std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c) {
+        detail::LinKernighan chain(d, tour, candidates.nbr, candidates.k, eps, probe_limit(n));
+        chain.set_kick_cities(kick_cities);
+        TourOptions o = options;
+        o.seed = options.seed + 0x9E3779B97F4A7C15ull * (c + 1) + 0xD1B54A32D192ED03ull * epoch;
+        if (c != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
+        try {
+          made[c] += kick_schedule(chain, n, o, {made[c], -1, start, epoch_end, limit, &stop});
+        } catch (...) {
+          stop = true;  // the other chain stops too
+          throw;
+        }
+        tours[c] = chain.order();
+        lengths[c] = chain.length();
+      }
+    });
+    const int first = lengths[1] < lengths[0] ? 1 : 0;
+    detail::Crossover child = detail::partition_crossover(tours[first], tours[1 - first], d);
+    if (child.switched.empty()) {
+      tour = std::move(tours[first]);
+      continue;
+    }
+    detail::LinKernighan search(d, child.order, candidates.nbr, candidates.k, eps, probe_limit(n));
+    search.push_cities(child.switched);
+    search_queued(search, options, [](std::size_t) {});
+    tour = search.order();
+  }
+  kicks = made[0] + made[1];
+  return tour;
+}
+
 // ---- Two halves at once ------------------------------------------------------------------
 // From kSplitCities cities the first local search and the kicks run on two halves of the
 // instance, one thread each: the cities split at the median x (ties by y, then number), each
@@ -316,11 +393,6 @@ struct Half {
   std::vector<int> order;     // the half's tour after its kicks, the caller's numbering
   std::int64_t kicks = 0;
 };
-
-int probe_limit(int n) {
-  return static_cast<int>(
-      std::min(static_cast<double>(n), kProbeFactor * std::sqrt(static_cast<double>(n))));
-}
 
 void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, double eps,
                 const TourOptions& options, std::int64_t max_kicks,
@@ -340,7 +412,7 @@ void solve_half(Half& half, const std::vector<Point>& points, MetricKind kind, d
     return order;
   };
   if (max_kicks != 0) half.searched = in_caller_numbers(search.order());
-  half.kicks = kick_schedule(search, m, options, max_kicks, start, limit, &stop);
+  half.kicks = kick_schedule(search, m, options, {0, max_kicks, start, limit, limit, &stop});
   half.order = in_caller_numbers(search.order());
 }
 
@@ -467,7 +539,7 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
     TourOptions o = options;
     o.seed = options.seed + 0x9E3779B97F4A7C15ull * 3;
     joined.set_kick_focus(std::move(seam));
-    kicks += kick_schedule(joined, n, o, seam_kicks, start, limit, nullptr, kicks);
+    kicks += kick_schedule(joined, n, o, {kicks, seam_kicks, start, limit, limit, nullptr});
   }
   if (max_kicks == 0) {
     initial_length = joined.length();
@@ -508,10 +580,16 @@ std::vector<int> chained_lin_kernighan(const std::vector<Point>& points, const M
   } else {
     detail::LinKernighan search(dl, identity, candidates.nbr, candidates.k, eps, probe_limit(n));
     // Kicks draw their cities in the original numbering, so tours do not depend on it.
-    search.set_kick_cities(std::move(r.inverse));
+    search.set_kick_cities(r.inverse);
     result.initial_length = first_local_search(search, n, options);
-    result.kicks = kick_schedule(search, n, options, max_kicks, start, limit);
-    order = search.order();
+    if (max_kicks < 0 && detail::thread_count(options.threads, 2) > 1) {
+      order = two_chains(search.order(), dl, candidates, eps, r.inverse, options, start, limit,
+                         result.kicks);
+    } else {
+      result.kicks =
+          kick_schedule(search, n, options, {0, max_kicks, start, limit, limit, nullptr});
+      order = search.order();
+    }
   }
   for (int& c : order) c = r.label[c];
   if (d.kind() == MetricKind::euclid) {

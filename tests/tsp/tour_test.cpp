@@ -177,10 +177,11 @@ TEST(Tour, DeterministicForSeedAndKicks) {
   const auto a = solve_tour(p, fixed_kicks(4500, 9));
   const auto b = solve_tour(p, fixed_kicks(4500, 9));
   EXPECT_EQ(a, b);
-  // A timed run is reproduced by the kick count it reports, in either kick phase (4000 cheap
-  // kicks here: a release build ends 0.05 s among them, 0.25 s after them).
+  // A timed run on one thread is reproduced by the kick count it reports, in either kick phase
+  // (4000 cheap kicks here: a release build ends 0.05 s among them, 0.25 s after them).
   for (double limit : {0.05, 0.25}) {
     TourOptions timed;
+    timed.threads = 1;  // on two, two chains of kicks (see TwoChains...)
     timed.time_limit = limit;
     timed.seed = 4;
     timed.cheap_kicks_per_point = 2.0;
@@ -194,6 +195,7 @@ TEST(Tour, DeterministicForSeedAndKicks) {
   const auto q = random_points(400, 32);
   EXPECT_EQ(solve_tour(q, fixed_kicks(3300, 2)), solve_tour(q, fixed_kicks(3300, 2)));
   TourOptions timed;
+  timed.threads = 1;
   timed.time_limit = 0.8;  // reaches the two-sided phase in a release build
   timed.seed = 5;
   const TourResult r = solve_tour_result(q, timed);
@@ -263,6 +265,36 @@ TEST(Tour, ProgressAndCancellation) {
   o.progress = [&](const Progress&) { return --left > 0; };
   o.max_kicks = -1;
   o.time_limit = 100.0;
+  EXPECT_THROW(solve_tour(p, o), Cancelled);
+}
+
+// Below 50,000 cities a timed run on two threads runs two chains of kicks, merged by a
+// partition crossover every second: a permutation without crossings, well shorter than the
+// first local search left it, kicks from both chains counted, progress that never goes back,
+// and a cancel stops both chains.
+TEST(Tour, TimedRunsOnTwoThreadsRunTwoChains) {
+  const auto p = random_points(5000, 44);
+  TourOptions o;
+  o.threads = 2;
+  o.time_limit = 2.5;  // three epochs
+  o.seed = 3;
+  double last = -1.0;
+  bool monotone = true;
+  o.progress = [&](const Progress& pr) {
+    monotone = monotone && pr.fraction >= last;
+    last = pr.fraction;
+    return true;
+  };
+  const TourResult r = solve_tour_result(p, o);
+  ASSERT_TRUE(is_permutation(r.order, p.size()));
+  EXPECT_EQ(proper_crossings(p, r.order), 0);
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+  EXPECT_GT(r.kicks, 0);
+  EXPECT_LT(r.length, 0.99 * r.initial_length);
+
+  o.time_limit = 100.0;
+  o.progress = [](const Progress& pr) { return pr.fraction < 0.21; };
   EXPECT_THROW(solve_tour(p, o), Cancelled);
 }
 
