@@ -244,22 +244,31 @@ TEST(Tour, QuickSearchIsAValidTourALittleLonger) {
   }
 }
 
-TEST(Tour, ProgressAndCancellation) {
-  const auto p = random_points(3000, 41);
-  TourOptions o = fixed_kicks(5000);
+// Records a solve's progress reports: how many, the last fraction, and whether it never went
+// back.
+struct ProgressLog {
   int calls = 0;
   double last = -1.0;
   bool monotone = true;
-  o.progress = [&](const Progress& pr) {
-    ++calls;
-    monotone = monotone && pr.fraction >= last;
-    last = pr.fraction;
-    return true;
-  };
+  ProgressCallback callback() {
+    return [this](const Progress& pr) {
+      ++calls;
+      monotone = monotone && pr.fraction >= last;
+      last = pr.fraction;
+      return true;
+    };
+  }
+};
+
+TEST(Tour, ProgressAndCancellation) {
+  const auto p = random_points(3000, 41);
+  TourOptions o = fixed_kicks(5000);
+  ProgressLog reports;
+  o.progress = reports.callback();
   (void)solve_tour(p, o);
-  EXPECT_GT(calls, 3);
-  EXPECT_TRUE(monotone);
-  EXPECT_DOUBLE_EQ(last, 1.0);
+  EXPECT_GT(reports.calls, 3);
+  EXPECT_TRUE(reports.monotone);
+  EXPECT_DOUBLE_EQ(reports.last, 1.0);
 
   int left = 6;
   o.progress = [&](const Progress&) { return --left > 0; };
@@ -278,18 +287,13 @@ TEST(Tour, TimedRunsOnTwoThreadsRunTwoChains) {
   o.threads = 2;
   o.time_limit = 2.5;  // three epochs
   o.seed = 3;
-  double last = -1.0;
-  bool monotone = true;
-  o.progress = [&](const Progress& pr) {
-    monotone = monotone && pr.fraction >= last;
-    last = pr.fraction;
-    return true;
-  };
+  ProgressLog reports;
+  o.progress = reports.callback();
   const TourResult r = solve_tour_result(p, o);
   ASSERT_TRUE(is_permutation(r.order, p.size()));
   EXPECT_EQ(proper_crossings(p, r.order), 0);
-  EXPECT_TRUE(monotone);
-  EXPECT_DOUBLE_EQ(last, 1.0);
+  EXPECT_TRUE(reports.monotone);
+  EXPECT_DOUBLE_EQ(reports.last, 1.0);
   EXPECT_GT(r.kicks, 0);
   EXPECT_LT(r.length, 0.99 * r.initial_length);
 
@@ -309,16 +313,11 @@ TEST(Tour, LargeInstancesKickOnTwoHalvesTheSameForAnyThreadCount) {
   o.threads = 1;
   const TourResult one = solve_tour_result(p, o);
   o.threads = 2;
-  double last = -1.0;
-  bool monotone = true;
-  o.progress = [&](const Progress& pr) {
-    monotone = monotone && pr.fraction >= last;
-    last = pr.fraction;
-    return true;
-  };
+  ProgressLog reports;
+  o.progress = reports.callback();
   const TourResult two = solve_tour_result(p, o);
-  EXPECT_TRUE(monotone);
-  EXPECT_DOUBLE_EQ(last, 1.0);
+  EXPECT_TRUE(reports.monotone);
+  EXPECT_DOUBLE_EQ(reports.last, 1.0);
   ASSERT_TRUE(is_permutation(two.order, p.size()));
   EXPECT_EQ(one.order, two.order);
   EXPECT_EQ(two.kicks, n / 2);
