@@ -7,6 +7,7 @@
 #include "tsp/crossover.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 #include "geometry/union_find.hpp"
@@ -14,6 +15,9 @@
 namespace scribble::detail {
 
 namespace {
+
+// The cycle checks' budget, in steps over the differing cities per city of the tour.
+constexpr std::int64_t kChecksPerCity = 256;
 
 // Both neighbours of every city in a tour: [2c] previous, [2c + 1] next.
 std::vector<int> neighbours(const std::vector<int>& order) {
@@ -98,7 +102,13 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
     }
     return k == 2;
   };
+  // Each check walks the m differing cities; the checks stop (leaving the rest of a as it is)
+  // after kChecksPerCity * n such steps, so a crossover stays O(n) however many components
+  // fail.
+  const std::int64_t max_steps = kChecksPerCity * static_cast<std::int64_t>(n);
+  std::int64_t steps = 0;
   const auto one_cycle = [&]() {
+    steps += m;
     const int start = cities[0];
     int prev = -1, cur = start, count = 0;
     do {
@@ -127,14 +137,14 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
   // Single components first, shortest in b by most.
   std::vector<int> blocked;
   for (int c : by_gain) {
-    if (!(gain[c] > 0.0)) break;
+    if (!(gain[c] > 0.0) || steps > max_steps) break;
     take_b[c] = 1;
     if (!one_cycle()) take_b[c] = 0, blocked.push_back(c);
   }
   // Then groups of the components not taken, joined by common paths of at most `reach`
   // edges, for growing reach: the parts of one change go together (a double bridge's
   // differences, for one, are two components that only go together), and near ones first.
-  for (int reach = 4; !blocked.empty(); reach *= 4) {
+  for (int reach = 4; !blocked.empty() && steps <= max_steps; reach *= 4) {
     UnionFind groups(static_cast<std::size_t>(comps));
     for (int v : cities) {
       if (link[v] >= 0 && link_length[v] <= reach && !take_b[comp[v]] && !take_b[comp[link[v]]]) {
@@ -142,27 +152,40 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
       }
     }
     std::vector<double> group_gain(static_cast<std::size_t>(comps), 0.0);
-    std::vector<int> size(static_cast<std::size_t>(comps), 0);
     for (int c = 0; c < comps; ++c) {
-      if (!take_b[c]) group_gain[groups.find(c)] += gain[c], ++size[groups.find(c)];
+      if (!take_b[c]) group_gain[groups.find(c)] += gain[c];
     }
-    std::vector<int> root_of(static_cast<std::size_t>(comps));
-    for (int c = 0; c < comps; ++c) root_of[c] = groups.find(c);
+    // The members of each group (untaken components by their root; counting sort).
+    std::vector<int> group_first(static_cast<std::size_t>(comps) + 1, 0);
+    for (int c = 0; c < comps; ++c) {
+      if (!take_b[c]) ++group_first[groups.find(c) + 1];
+    }
+    std::partial_sum(group_first.begin(), group_first.end(), group_first.begin());
+    std::vector<int> group_members(static_cast<std::size_t>(group_first[comps]));
+    {
+      std::vector<int> fill(group_first.begin(), group_first.end() - 1);
+      for (int c = 0; c < comps; ++c) {
+        if (!take_b[c]) group_members[fill[groups.find(c)]++] = c;
+      }
+    }
+    const auto set_group = [&](int g, char value) {
+      for (int i = group_first[g]; i < group_first[g + 1]; ++i) take_b[group_members[i]] = value;
+    };
+    std::vector<char> tried(static_cast<std::size_t>(comps), 0);
     std::vector<int> still;
     for (int c : blocked) {
-      const int g = root_of[c];
-      if (take_b[c] || size[g] < 2 || !(group_gain[g] > 0.0)) {
+      const int g = groups.find(c);
+      const bool alone = group_first[g + 1] - group_first[g] < 2;
+      if (take_b[c] || alone || tried[g] || !(group_gain[g] > 0.0) || steps > max_steps) {
         if (!take_b[c]) still.push_back(c);
         continue;
       }
-      for (int e = 0; e < comps; ++e) take_b[e] |= static_cast<char>(root_of[e] == g);
+      set_group(g, 1);
       if (!one_cycle()) {
-        for (int e = 0; e < comps; ++e) {
-          if (root_of[e] == g) take_b[e] = 0;
-        }
+        set_group(g, 0);
         still.push_back(c);
       }
-      size[g] = 0;  // tried
+      tried[g] = 1;
     }
     blocked.swap(still);
     if (reach >= n) break;
