@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <thread>
 #include <vector>
@@ -47,6 +48,24 @@ void parallel_chunks(std::size_t n, int chunks, Body&& body) {
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+}
+
+// Calls body(task) for tasks 0 .. tasks - 1 spread over `threads` threads as parallel_chunks
+// does. A task that throws sets `stop` first, so the others (which poll it) end soon too; the
+// exception is rethrown after all have ended.
+template <typename Body>
+void parallel_tasks(int tasks, int threads, std::atomic<bool>& stop, Body&& body) {
+  parallel_chunks(static_cast<std::size_t>(tasks), threads,
+                  [&](int, std::size_t begin, std::size_t end) {
+                    for (std::size_t t = begin; t < end; ++t) {
+                      try {
+                        body(static_cast<int>(t));
+                      } catch (...) {
+                        stop = true;
+                        throw;
+                      }
+                    }
+                  });
 }
 
 }  // namespace scribble::detail

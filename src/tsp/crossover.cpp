@@ -34,6 +34,30 @@ bool has_edge(const std::vector<int>& nb, int u, int w) {
   return nb[2 * u] == w || nb[2 * u + 1] == w;
 }
 
+// Items grouped by a key in [0, keys) (counting sort, items in their given order within a
+// key): key k's items are items[first[k]] .. items[first[k + 1] - 1].
+struct Buckets {
+  std::vector<int> first, items;
+  int size(int k) const { return first[k + 1] - first[k]; }
+};
+
+// `key(item)` < 0 leaves an item out.
+template <typename Key>
+Buckets bucket(int keys, const std::vector<int>& items, Key key) {
+  Buckets b;
+  b.first.assign(static_cast<std::size_t>(keys) + 1, 0);
+  for (int v : items) {
+    if (key(v) >= 0) ++b.first[key(v) + 1];
+  }
+  std::partial_sum(b.first.begin(), b.first.end(), b.first.begin());
+  b.items.resize(static_cast<std::size_t>(b.first[keys]));
+  std::vector<int> fill(b.first.begin(), b.first.end() - 1);
+  for (int v : items) {
+    if (key(v) >= 0) b.items[fill[key(v)]++] = v;
+  }
+  return b;
+}
+
 }  // namespace
 
 Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>& b,
@@ -121,15 +145,9 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
     return count == m;
   };
 
-  // Members of each component (counting sort).
-  std::vector<int> first(static_cast<std::size_t>(comps) + 1, 0);
-  for (int v : cities) ++first[comp[v] + 1];
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  std::vector<int> members(static_cast<std::size_t>(m));
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (int v : cities) members[fill[comp[v]]++] = v;
-  }
+  const Buckets members = bucket(comps, cities, [&](int v) { return comp[v]; });
+  std::vector<int> components(static_cast<std::size_t>(comps));
+  std::iota(components.begin(), components.end(), 0);
 
   std::vector<int> by_gain(static_cast<std::size_t>(comps));
   std::iota(by_gain.begin(), by_gain.end(), 0);
@@ -155,27 +173,17 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
     for (int c = 0; c < comps; ++c) {
       if (!take_b[c]) group_gain[groups.find(c)] += gain[c];
     }
-    // The members of each group (untaken components by their root; counting sort).
-    std::vector<int> group_first(static_cast<std::size_t>(comps) + 1, 0);
-    for (int c = 0; c < comps; ++c) {
-      if (!take_b[c]) ++group_first[groups.find(c) + 1];
-    }
-    std::partial_sum(group_first.begin(), group_first.end(), group_first.begin());
-    std::vector<int> group_members(static_cast<std::size_t>(group_first[comps]));
-    {
-      std::vector<int> fill(group_first.begin(), group_first.end() - 1);
-      for (int c = 0; c < comps; ++c) {
-        if (!take_b[c]) group_members[fill[groups.find(c)]++] = c;
-      }
-    }
+    // The members of each group: its untaken components, by their root.
+    const Buckets group =
+        bucket(comps, components, [&](int c) { return take_b[c] ? -1 : groups.find(c); });
     const auto set_group = [&](int g, char value) {
-      for (int i = group_first[g]; i < group_first[g + 1]; ++i) take_b[group_members[i]] = value;
+      for (int i = group.first[g]; i < group.first[g + 1]; ++i) take_b[group.items[i]] = value;
     };
     std::vector<char> tried(static_cast<std::size_t>(comps), 0);
     std::vector<int> still;
     for (int c : blocked) {
       const int g = groups.find(c);
-      const bool alone = group_first[g + 1] - group_first[g] < 2;
+      const bool alone = group.size(g) < 2;
       if (take_b[c] || alone || tried[g] || !(group_gain[g] > 0.0) || steps > max_steps) {
         if (!take_b[c]) still.push_back(c);
         continue;
@@ -206,8 +214,8 @@ Crossover partition_crossover(const std::vector<int>& a, const std::vector<int>&
   for (int c = 0; c < comps; ++c) {
     if (!take_b[c]) continue;
     out.gain += gain[c];
-    out.switched.insert(out.switched.end(), members.begin() + first[c],
-                        members.begin() + first[c + 1]);
+    out.switched.insert(out.switched.end(), members.items.begin() + members.first[c],
+                        members.items.begin() + members.first[c + 1]);
   }
   return out;
 }

@@ -345,22 +345,15 @@ std::vector<int> two_chains(std::vector<int> tour, const Metric& d, const Candid
     const double epoch_end = std::min(limit, seconds_since(start) + kChainEpoch);
     std::vector<int> tours[2];
     double lengths[2] = {0.0, 0.0};
-    detail::parallel_chunks(2, 2, [&](int, std::size_t begin, std::size_t end) {
-      for (std::size_t c = begin; c < end; ++c) {
-        detail::LinKernighan chain(d, tour, candidates.nbr, candidates.k, eps, probe_limit(n));
-        chain.set_kick_cities(kick_cities);
-        TourOptions o = options;
-        o.seed = options.seed + 0x9E3779B97F4A7C15ull * (c + 1) + 0xD1B54A32D192ED03ull * epoch;
-        if (c != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
-        try {
-          made[c] += kick_schedule(chain, n, o, {made[c], -1, start, epoch_end, limit, &stop});
-        } catch (...) {
-          stop = true;  // the other chain stops too
-          throw;
-        }
-        tours[c] = chain.order();
-        lengths[c] = chain.length();
-      }
+    detail::parallel_tasks(2, 2, stop, [&](int c) {
+      detail::LinKernighan chain(d, tour, candidates.nbr, candidates.k, eps, probe_limit(n));
+      chain.set_kick_cities(kick_cities);
+      TourOptions o = options;
+      o.seed = options.seed + 0x9E3779B97F4A7C15ull * (c + 1) + 0xD1B54A32D192ED03ull * epoch;
+      if (c != 0) o.progress = {};  // one thread reports (callbacks need not be thread-safe)
+      made[c] += kick_schedule(chain, n, o, {made[c], -1, start, epoch_end, limit, &stop});
+      tours[c] = chain.order();
+      lengths[c] = chain.length();
     });
     const int first = lengths[1] < lengths[0] ? 1 : 0;
     detail::Crossover child = detail::partition_crossover(tours[first], tours[1 - first], d);
@@ -496,29 +489,33 @@ std::vector<int> split_search(const std::vector<int>& order, const std::vector<P
           : split_at + (halves_limit - split_at) * static_cast<double>(halves[0].cities.size()) / n,
       halves_limit};
   std::atomic<bool> stop{false};
-  detail::parallel_chunks(2, threads, [&](int, std::size_t begin, std::size_t end) {
-    for (std::size_t h = begin; h < end; ++h) {
-      TourOptions o = options;
-      o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
-      if (h != 0) {
-        o.progress = {};  // one thread reports (callbacks need not be thread-safe)
-      } else if (options.progress) {
-        // The halves' kicks end at 1 - kSeamShare of the kick phase; the seam's take the rest.
-        o.progress = [&options](const Progress& p) {
-          Progress q = p;
-          if (q.fraction > kKickProgress) {
-            q.fraction = kKickProgress + (q.fraction - kKickProgress) * (1.0 - kSeamShare);
+  double shown = 0.0;  // the fraction reported so far
+  detail::parallel_tasks(2, threads, stop, [&](int h) {
+    TourOptions o = options;
+    o.seed = options.seed + 0x9E3779B97F4A7C15ull * (h + 1);
+    if (h != 0 && threads > 1) {
+      o.progress = {};  // one thread reports (callbacks need not be thread-safe)
+    } else if (options.progress) {
+      o.progress = [&, h](const Progress& p) {
+        Progress q = p;
+        if (q.fraction > kKickProgress) {
+          // On one thread a counted half's share of its own kicks is its part of the halves'
+          // (a timed half's share of the time is the whole run's already); the halves' kicks
+          // end at 1 - kSeamShare of the kick phase, the seam's take the rest.
+          double u = (q.fraction - kKickProgress) / (1.0 - kKickProgress);
+          if (threads == 1 && max_kicks >= 0) {
+            const auto b0 = static_cast<double>(budgets[0]), b1 = static_cast<double>(budgets[1]);
+            u = (h == 0 ? u * b0 : b0 + u * b1) / std::max(1.0, b0 + b1);
           }
-          return options.progress(q);
-        };
-      }
-      try {
-        solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, half_limits[h], stop);
-      } catch (...) {
-        stop = true;  // the other half stops too
-        throw;
-      }
+          q.fraction = kKickProgress + (1.0 - kKickProgress) * u * (1.0 - kSeamShare);
+        }
+        // The second half's first local search would report less again.
+        shown = std::max(shown, q.fraction);
+        q.fraction = shown;
+        return options.progress(q);
+      };
     }
+    solve_half(halves[h], points, d.kind(), eps, o, budgets[h], start, half_limits[h], stop);
   });
   kicks = halves[0].kicks + halves[1].kicks;
   std::vector<int> seam;

@@ -250,13 +250,19 @@ struct ProgressLog {
   int calls = 0;
   double last = -1.0;
   bool monotone = true;
+  std::vector<double> seen;  // every fraction reported, in order
   ProgressCallback callback() {
     return [this](const Progress& pr) {
       ++calls;
       monotone = monotone && pr.fraction >= last;
       last = pr.fraction;
+      seen.push_back(pr.fraction);
       return true;
     };
+  }
+  // Whether some report fell in [lo, hi].
+  bool reported_within(double lo, double hi) const {
+    return std::any_of(seen.begin(), seen.end(), [&](double f) { return f >= lo && f <= hi; });
   }
 };
 
@@ -305,13 +311,20 @@ TEST(Tour, TimedRunsOnTwoThreadsRunTwoChains) {
 // From 50,000 cities the kicks run on two halves of the instance at once, then the halves are
 // joined, the cities along the cut searched again and kicked (a share of the kicks): the same
 // tour for one thread and two, a permutation without crossings, every kick asked for made,
-// shorter than the first local search left it, with progress that never goes back.
+// shorter than the first local search left it, with progress that never goes back (and goes
+// on while the second half runs on one thread).
 TEST(Tour, LargeInstancesKickOnTwoHalvesTheSameForAnyThreadCount) {
   const int n = 60000;
   const auto p = random_points(n, 51);
   TourOptions o = fixed_kicks(n / 2, 6);
   o.threads = 1;
+  ProgressLog one_thread;
+  o.progress = one_thread.callback();
   const TourResult one = solve_tour_result(p, o);
+  // On one thread the halves run one after the other and both report: the kicks' progress
+  // (0.2..1) goes on through the second half's (0.6..0.96) without going back.
+  EXPECT_TRUE(one_thread.monotone);
+  EXPECT_TRUE(one_thread.reported_within(0.7, 0.9));
   o.threads = 2;
   ProgressLog reports;
   o.progress = reports.callback();
