@@ -282,7 +282,7 @@ bool LinKernighan::lk_step(int level, double gain) {
   // been found, a candidate must leave a partial gain above G* (linkern's rule): a descent
   // that cannot beat G* at its next close is not worth extending. Not in the first local
   // search, where it led a clustered 10^5-city instance into a worse basin.
-  const double floor_g = logging_ && level >= kLkLevels && lk_best_flips_ > 0
+  const double floor_g = logging_ && level >= levels_ && lk_best_flips_ > 0
                              ? lk_best_
                              : -std::numeric_limits<double>::infinity();
   auto collect = [&](int from, int skip1, int skip2, bool mm) __attribute__((always_inline)) {
@@ -311,8 +311,8 @@ bool LinKernighan::lk_step(int level, double gain) {
   // Mak-Morton moves there too, a repair spends its breadth on twice the candidates. Measured
   // on 10^4-city uniform and clustered sets and TSPLIB (see docs/tsp.md); in the first local
   // search they stay (dropping them there cost 0.05 % on TSPLIB at 2 s).
-  if (!logging_ || level >= kLkLevels) collect(base, e, pv(fwd, base), true);
-  const int breadth = level < kLkLevels ? breadth_[level] : 1;
+  if (!logging_ || level >= levels_) collect(base, e, pv(fwd, base), true);
+  const int breadth = level < levels_ ? breadth_[level] : 1;
   int tried = 0;
   for (int pick = 0; pick < m && tried < breadth; ++pick) {
     // Selection instead of sorting: usually only the first one or few are needed.

@@ -4,6 +4,7 @@
 // repair and rollback (chained Lin-Kernighan).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -29,6 +30,10 @@ class Rng {
  private:
   std::uint64_t s_;
 };
+
+// The LK step's breadth at each of its backtracking levels (see set_search).
+constexpr int kMaxLkLevels = 4;
+using LkBreadth = std::array<int, kMaxLkLevels>;
 
 // 3-opt + Lin-Kernighan local search on an array tour, with the kicks of chained LK.
 class LinKernighan {
@@ -85,14 +90,16 @@ class LinKernighan {
   // neighbour lists cannot see. O(n + m^3). Returns true when a move was made.
   bool long_edge_move(int m);
   // How a city without an improving 3-opt move is searched further: with `lk` the
-  // backtracking Lin-Kernighan step (breadth `first` at its first level, `second` at the second,
-  // 1 beyond), else the cheap breadth-1 continuation of the best open 3-opt state. With
-  // `both_sides` false the LK step starts only from t2 = next(t1) (the 3-opt search before it
-  // always tries both tour neighbours): about half the cost, a little weaker.
-  void set_search(bool lk, int first = 5, int second = 3, bool both_sides = true) {
+  // backtracking Lin-Kernighan step (breadth[i] candidates at level i for the leading non-zero
+  // entries, the backtracking levels; 1 beyond), else the cheap breadth-1 continuation of the
+  // best open 3-opt state. With `both_sides` false the LK step starts only from t2 = next(t1)
+  // (the 3-opt search before it always tries both tour neighbours): about half the cost, a
+  // little weaker.
+  void set_search(bool lk, LkBreadth breadth = {5, 3}, bool both_sides = true) {
     use_lk_ = lk;
-    breadth_[0] = first;
-    breadth_[1] = second;
+    breadth_ = breadth;
+    levels_ = 0;
+    while (levels_ < kMaxLkLevels && breadth_[levels_] > 0) ++levels_;
     lk_both_sides_ = both_sides;
   }
   std::vector<int> order() const { return tour_.order(); }
@@ -172,8 +179,8 @@ class LinKernighan {
   bool logging_ = false;
   bool use_lk_ = true;
   bool lk_both_sides_ = true;
-  static constexpr int kLkLevels = 2;
-  int breadth_[kLkLevels] = {5, 3};
+  LkBreadth breadth_ = {5, 3};
+  int levels_ = 2;  // the backtracking levels: breadth_'s leading non-zero entries
   std::vector<std::pair<int, int>> log_;
   std::vector<std::pair<int, int>> chain_;     // flips of the current deepening
   std::vector<std::pair<int, int>> added_;     // edges added by it

@@ -50,9 +50,16 @@ constexpr int kReverseNeighbors = 2;
 constexpr int kSplitCities = 50000;
 constexpr int kKickSegment = 50;  // cheap segment kicks: three segments of 1..50 cities
 constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a random city
-// LK breadth at the first two levels: first local search, kick repair.
-constexpr int kInitBreadth[2] = {3, 1};
-constexpr int kKickBreadth[2] = {5, 3};
+// LK breadth at the backtracking levels: first local search, kick repair, and kick repair
+// from kDeepKicksPerCity * n kicks on. The deeper repair costs ~40 % of the kicks per second;
+// once a chain has made 5 kicks per city its tour gains more from each kick's depth than
+// from their number (4.5k-15k cities at 10 s, 3 seeds: fnl4461 -0.04 %, pcb3038 -0.03 %,
+// brd14051 -0.03 %, the others within +-0.02 %; see docs/tsp.md). From the start it cost
+// up to 0.05 % at 10 s (session 21).
+constexpr detail::LkBreadth kInitBreadth = {3, 1};
+constexpr detail::LkBreadth kKickBreadth = {5, 3};
+constexpr detail::LkBreadth kDeepKickBreadth = {5, 3, 3, 2};
+constexpr int kDeepKicksPerCity = 5;
 // Of the LK kicks, the first 6 per city repair with a one-sided LK step (t2 = next(t1) only):
 // ~1.4x the kicks per second, which wins until the tour stagnates; then both sides.
 constexpr int kOneSidedKicksPerCity = 6;
@@ -223,7 +230,7 @@ Renumbering renumber(const std::vector<Point>& points, const std::vector<int>& o
 // called as the queue drains.
 template <class Tick>
 void search_queued(detail::LinKernighan& search, const TourOptions& options, Tick&& tick) {
-  search.set_search(!options.quick_search, kInitBreadth[0], kInitBreadth[1]);
+  search.set_search(!options.quick_search, kInitBreadth);
   search.run(tick);
 }
 
@@ -270,15 +277,17 @@ struct KickRun {
 // continuation) -- tens of thousands per second, the best use of short budgets -- then segment
 // kicks repaired by the backtracking LK step, ~20x dearer each but far more effective once the
 // cheap ones stagnate; the first kOneSidedKicksPerCity * n of those with the cheaper one-sided
-// step; relink_long_edges once every max(n, kLongEdgeMinKicks) kicks. The schedule starts at
-// kick number run.first_kick (the seam kicks continue the halves', a chain its last epoch);
-// reports progress kKickProgress..1. Returns the kicks made.
+// step; from kick kDeepKicksPerCity * n on with four backtracking levels; relink_long_edges once
+// every max(n, kLongEdgeMinKicks) kicks. The schedule starts at kick number run.first_kick (the
+// seam kicks continue the halves', a chain its last epoch); reports progress kKickProgress..1.
+// Returns the kicks made.
 std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOptions& options,
                            const KickRun& run) {
   const std::int64_t first_kick = run.first_kick;
   const double shown_limit = std::max(run.limit, run.progress_limit);
   const auto cheap_kicks = static_cast<std::int64_t>(options.cheap_kicks_per_point * n);
   const std::int64_t one_sided_kicks = kOneSidedKicksPerCity * static_cast<std::int64_t>(n);
+  const std::int64_t deep_kicks = kDeepKicksPerCity * static_cast<std::int64_t>(n);
   const int lk_segment = static_cast<int>(std::clamp(
       kLkSegmentScale / std::sqrt(static_cast<double>(n)), kLkSegmentMin, kLkSegmentMax));
   const auto set_phase = [&](std::int64_t kick) {
@@ -286,7 +295,7 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
       search.set_search(false);
     } else {
       const bool both_sides = kick >= cheap_kicks + one_sided_kicks;
-      search.set_search(true, kKickBreadth[0], kKickBreadth[1], both_sides);
+      search.set_search(true, kick >= deep_kicks ? kDeepKickBreadth : kKickBreadth, both_sides);
     }
   };
   set_phase(first_kick);
@@ -306,7 +315,9 @@ std::int64_t kick_schedule(detail::LinKernighan& search, int n, const TourOption
                       kKickProgress + (1.0 - kKickProgress) * std::min(f, 1.0));
     }
     if (kicks > first_kick && kicks % relink_every == 0) relink_long_edges(search, n);
-    if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks) set_phase(kicks);
+    if (kicks == cheap_kicks || kicks == cheap_kicks + one_sided_kicks || kicks == deep_kicks) {
+      set_phase(kicks);
+    }
     if (kicks < cheap_kicks) {
       // Alternate the two kinds: segment kicks refine along the tour, walk kicks reconnect
       // tour-distant parts that are close in the plane.

@@ -253,22 +253,29 @@ TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
     cheap.push_all();
     cheap.run([](std::size_t) {});
     LinKernighan lk(d, start, nbr, 10, eps, 1500);
-    lk.set_search(true, 5, 3);
+    lk.set_search(true, {5, 3});
     lk.push_all();
     lk.run([](std::size_t) {});
     // The one-sided LK step (t2 = next(t1) only) still follows a 3-opt search of both sides.
     LinKernighan one_sided(d, start, nbr, 10, eps, 1500);
-    one_sided.set_search(true, 5, 3, false);
+    one_sided.set_search(true, {5, 3}, false);
     one_sided.push_all();
     one_sided.run([](std::size_t) {});
+    // Four backtracking levels, from the two-level step's local optimum, find more.
+    LinKernighan deep(d, lk.order(), nbr, 10, eps, 1500);
+    deep.set_search(true, {5, 3, 3, 2});
+    deep.push_all();
+    deep.run([](std::size_t) {});
+    EXPECT_LT(deep.length(), lk.length() - eps);
     // The tracked length is the length of the tour, after the search and after kicks that
     // are kept or rolled back.
     EXPECT_NEAR(lk.length(), closed_length(d, lk.order()), 1e-6 * lk.length());
     EXPECT_NEAR(one_sided.length(), closed_length(d, one_sided.order()), 1e-6 * one_sided.length());
+    EXPECT_NEAR(deep.length(), closed_length(d, deep.order()), 1e-6 * deep.length());
     // All are local optima: no improving 2-opt move is left that the gain criterion admits
     // (remove (a, succ a) and (c, succ c) for a candidate c of a with d(a, succ a) > d(a, c),
     // succ = next or prev).
-    for (const LinKernighan* search : {&cheap, &lk, &one_sided}) {
+    for (const LinKernighan* search : {&cheap, &lk, &one_sided, &deep}) {
       const std::vector<int> order = search->order();
       const int m = static_cast<int>(order.size());
       std::vector<int> next(order.size()), prev(order.size());
@@ -290,7 +297,7 @@ TEST(LinKernighan, LkSearchIsTwoOptimalAndKeepsItsLength) {
       }
       EXPECT_EQ(improving, 0);
     }
-    for (LinKernighan* search : {&lk, &one_sided}) {
+    for (LinKernighan* search : {&lk, &one_sided, &deep}) {
       Rng rng(3);
       int kept = 0;
       for (int i = 0; i < 300; ++i) {
@@ -333,7 +340,7 @@ TEST(LinKernighan, FocusedKicksChangeTheTourOnlyNearTheFocus) {
   std::vector<std::pair<int, int>> before, focused, anywhere;
   for (const bool aimed : {true, false}) {
     LinKernighan search(d, start, nbr, 10, 1e-7, n);
-    search.set_search(true, 5, 3);
+    search.set_search(true, {5, 3});
     search.push_all();
     search.run([](std::size_t) {});
     before = right_edges(search.order());
@@ -376,7 +383,7 @@ TEST(LinKernighan, LongEdgeMovesReorderFarBlocks) {
   const auto nbr = nearest_neighbors(p, 10);  // all within the own block
   const int n = static_cast<int>(p.size());
   LinKernighan search(d, start, nbr, 10, 0.5, n);
-  search.set_search(true, 5, 3);
+  search.set_search(true, {5, 3});
   const double before = search.length();
   int moves = 0;
   while (moves < 100 && search.long_edge_move(50)) {
