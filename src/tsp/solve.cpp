@@ -51,11 +51,11 @@ constexpr int kSplitCities = 50000;
 constexpr int kKickSegment = 50;  // cheap segment kicks: three segments of 1..50 cities
 constexpr int kWalkSteps = 1;     // walk kicks: three random neighbours of a random city
 // LK breadth at the backtracking levels: first local search, kick repair, and kick repair
-// from kDeepKicksPerCity * n kicks on. The deeper repair costs ~40 % of the kicks per second;
+// from kDeepKicksPerCity * n kicks on. The deeper repair makes ~30 % fewer kicks per second;
 // once a chain has made 5 kicks per city its tour gains more from each kick's depth than
-// from their number (4.5k-15k cities at 10 s, 3 seeds: fnl4461 -0.04 %, pcb3038 -0.03 %,
-// brd14051 -0.03 %, the others within +-0.02 %; see docs/tsp.md). From the start it cost
-// up to 0.05 % at 10 s (session 21).
+// from their number (3-15k cities at 10 s, 3 seeds: fnl4461 -0.04 %, pcb3038 -0.03 %,
+// brd14051 -0.03 %, six others within +-0.02 %; see docs/tsp.md). From the first LK kick on
+// it cost up to 0.05 % at 10 s (tried 2026-12-24).
 constexpr detail::LkBreadth kInitBreadth = {3, 1};
 constexpr detail::LkBreadth kKickBreadth = {5, 3};
 constexpr detail::LkBreadth kDeepKickBreadth = {5, 3, 3, 2};
