@@ -247,18 +247,18 @@ TEST(Tour, QuickSearchIsAValidTourALittleLonger) {
 // Records a solve's progress reports: how many, the last fraction, and whether it never went
 // back.
 struct ProgressLog {
-  int calls = 0;
-  double last = -1.0;
-  bool monotone = true;
   std::vector<double> seen;  // every fraction reported, in order
   ProgressCallback callback() {
     return [this](const Progress& pr) {
-      ++calls;
-      monotone = monotone && pr.fraction >= last;
-      last = pr.fraction;
       seen.push_back(pr.fraction);
       return true;
     };
+  }
+  int calls() const { return static_cast<int>(seen.size()); }
+  double last() const { return seen.empty() ? -1.0 : seen.back(); }
+  bool monotone() const {
+    return std::adjacent_find(seen.begin(), seen.end(),
+                              [](double a, double b) { return !(b >= a); }) == seen.end();
   }
   // Whether some report fell in [lo, hi].
   bool reported_within(double lo, double hi) const {
@@ -272,9 +272,9 @@ TEST(Tour, ProgressAndCancellation) {
   ProgressLog reports;
   o.progress = reports.callback();
   (void)solve_tour(p, o);
-  EXPECT_GT(reports.calls, 3);
-  EXPECT_TRUE(reports.monotone);
-  EXPECT_DOUBLE_EQ(reports.last, 1.0);
+  EXPECT_GT(reports.calls(), 3);
+  EXPECT_TRUE(reports.monotone());
+  EXPECT_DOUBLE_EQ(reports.last(), 1.0);
 
   int left = 6;
   o.progress = [&](const Progress&) { return --left > 0; };
@@ -298,8 +298,8 @@ TEST(Tour, TimedRunsOnTwoThreadsRunTwoChains) {
   const TourResult r = solve_tour_result(p, o);
   ASSERT_TRUE(is_permutation(r.order, p.size()));
   EXPECT_EQ(proper_crossings(p, r.order), 0);
-  EXPECT_TRUE(reports.monotone);
-  EXPECT_DOUBLE_EQ(reports.last, 1.0);
+  EXPECT_TRUE(reports.monotone());
+  EXPECT_DOUBLE_EQ(reports.last(), 1.0);
   EXPECT_GT(r.kicks, 0);
   EXPECT_LT(r.length, 0.99 * r.initial_length);
 
@@ -323,14 +323,14 @@ TEST(Tour, LargeInstancesKickOnTwoHalvesTheSameForAnyThreadCount) {
   const TourResult one = solve_tour_result(p, o);
   // On one thread the halves run one after the other and both report: the kicks' progress
   // (0.2..1) goes on through the second half's (0.6..0.96) without going back.
-  EXPECT_TRUE(one_thread.monotone);
+  EXPECT_TRUE(one_thread.monotone());
   EXPECT_TRUE(one_thread.reported_within(0.7, 0.9));
   o.threads = 2;
   ProgressLog reports;
   o.progress = reports.callback();
   const TourResult two = solve_tour_result(p, o);
-  EXPECT_TRUE(reports.monotone);
-  EXPECT_DOUBLE_EQ(reports.last, 1.0);
+  EXPECT_TRUE(reports.monotone());
+  EXPECT_DOUBLE_EQ(reports.last(), 1.0);
   ASSERT_TRUE(is_permutation(two.order, p.size()));
   EXPECT_EQ(one.order, two.order);
   EXPECT_EQ(two.kicks, n / 2);
